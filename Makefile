@@ -34,7 +34,7 @@ $(TEST): pyproject.toml .venv/bin/python
 $(NODE): package.json package-lock.json
 	npm ci --no-audit --no-fund
 
-$(PYODIDE): $(NODE) scripts/fetch_pyodide.py scripts/make_snapshot.mjs .venv/bin/python
+$(PYODIDE): $(NODE) scripts/fetch_pyodide.py scripts/make_boot_assets.mjs .venv/bin/python
 	$(PY) scripts/fetch_pyodide.py
 	touch $@
 

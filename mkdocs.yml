@@ -92,9 +92,7 @@ markdown_extensions:
 extra_css:
   - assets/katex/katex.min.css
   - assets/widgets/widgets.css
-
-extra_javascript:
-  - assets/widgets/runtime.js
+  - assets/stylesheets/rendering.css
 
 watch:
   - widgets

@@ -14,8 +14,9 @@ from mkdocs.exceptions import PluginError
 ROOT = Path(__file__).resolve().parent.parent
 PYODIDE = ROOT / "vendor" / "pyodide"
 KATEX = ROOT / "node_modules" / "katex"
-CORE = ("pyodide.js", "pyodide.asm.js", "pyodide.asm.wasm", "python_stdlib.zip", "pyodide-lock.json",
-        "snapshot.bin")
+CORE = ("pyodide.js", "pyodide.asm.js", "pyodide.asm.wasm", "python_stdlib.zip", "pyodide-lock.json")
+# Made by scripts/make_boot_assets.mjs; the worker uses each only if its hash is in boot.json.
+ACCELERATORS = ("snapshot.bin", "numpy-pyc.zip")
 WHEELS = ("numpy",)
 # Fixed timestamp so the zip's bytes depend only on the sources.
 ZIP_DATE = (2024, 1, 1, 0, 0, 0)
@@ -64,13 +65,12 @@ def on_post_build(config):
     assets = _site_root / "assets"
     pyodide = assets / "pyodide"
     pyodide.mkdir(parents=True, exist_ok=True)
-    for name in CORE:
+    for name in CORE + ACCELERATORS:
         shutil.copy2(require(PYODIDE / name), pyodide / name)
     for wheel in checked_wheels():
         shutil.copy2(wheel, pyodide / wheel.name)
-    # The worker uses the boot snapshot only if it still has this hash (see worker.js).
-    digest = hashlib.sha256((pyodide / "snapshot.bin").read_bytes()).hexdigest()
-    (pyodide / "snapshot.json").write_text(json.dumps({"sha256": digest}), encoding="utf-8")
+    digests = {name: hashlib.sha256((pyodide / name).read_bytes()).hexdigest() for name in ACCELERATORS}
+    (pyodide / "boot.json").write_text(json.dumps(digests), encoding="utf-8")
     shutil.copy2(ROOT / "licenses" / "pyodide-MPL-2.0.txt", pyodide / "LICENSE.txt")
     katex = assets / "katex"
     shutil.copytree(require(KATEX / "dist" / "katex.min.css").parent / "fonts", katex / "fonts",

@@ -1,16 +1,19 @@
-"""Replace `<!-- md:widget NAME key=value ... -->` with the widget, prerendered in CPython.
+"""Replace `<!-- md:widget NAME key=value ... -->` with the widget, prerendered in CPython,
+and load the widget runtime on the pages that have one.
 
 An unknown widget, parameter or value fails the build, naming the page.
 """
 import re
 
 from mkdocs.exceptions import PluginError
+from mkdocs.utils import get_relative_url
 
 from hooks import markup
 from widgets import api
 from widgets.params import ParamError, validate
 
 SHORTCODE = re.compile(r"<!-- md:widget ([a-z-]+)((?: [a-z0-9]+=[^\s]+)*) -->")
+RUNTIME = "assets/widgets/runtime.js"
 
 
 def page_language(page, config) -> str:
@@ -45,3 +48,12 @@ def on_page_markdown(markdown, page, config, files):
         if "md:widget" in line and line.strip().startswith("<!--") and not SHORTCODE.search(line):
             raise PluginError(f"{page.file.src_uri}: malformed widget shortcode {line.strip()!r}")
     return markdown
+
+
+def on_post_page(output, page, config):
+    # In <head>, async: Python starts booting while the article is still being parsed, and a
+    # text-only page never loads the runtime at all.
+    if "data-widget=" not in output:
+        return output
+    tag = f'<script src="{get_relative_url(RUNTIME, page.url)}" async></script>'
+    return output.replace("</head>", f"  {tag}\n  </head>", 1)

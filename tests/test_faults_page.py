@@ -3,7 +3,7 @@ prerendered numbers stay, and nothing spins forever."""
 import pytest
 
 from tests.conftest import wait_state
-from tests.pages import ARTICLE, expected_matrices, matrices
+from tests.pages import ARTICLE, expected_matrices, matrices, settle
 
 pytestmark = pytest.mark.page
 START = {"order": "xyz", "frame": "intrinsic", "a1": 30.0, "a2": 90.0, "a3": 20.0}
@@ -151,3 +151,32 @@ def test_without_a_usable_snapshot_python_boots_the_ordinary_way(site, page, gua
     site.open(ARTICLE["en"])
     assert seen
     assert matrices(page.locator('[data-widget="frame-explorer"]').first) == expected_matrices(START)
+
+
+def set_slider(widget, name: str, value: float):
+    widget.evaluate("""(w, [name, value]) => {
+        const range = w.querySelector(`input[type="range"][name="${name}"]`);
+        range.value = String(value);
+        range.dispatchEvent(new Event("input", { bubbles: true }));
+    }""", [name, value])
+
+
+@pytest.mark.parametrize("death", ["uncaught error", "silent exit"])
+def test_a_worker_that_dies_mid_session_is_restarted_by_the_next_input(site, page, guard, lang, death):
+    guard.allow(r"boom")
+    site.open(ARTICLE[lang])
+    widget = page.locator('[data-widget="frame-explorer"]').first
+    worker = next(w for w in page.workers if "widgets/worker.js" in w.url)
+    # An error thrown in the worker reaches the page's onerror; self.close() ends it with no event.
+    worker.evaluate("() => { setTimeout(() => { throw new Error('boom'); }); }" if death == "uncaught error"
+                    else "() => { self.close(); }")
+    if death == "silent exit":
+        set_slider(widget, "a1", 40)  # answered by nobody: the call times out
+    wait_state(page, "error")
+    status = widget.locator('[data-role="status"]').text_content()
+    assert widget.evaluate("w => JSON.parse(w.dataset.messages)['error-crash']") in status
+    assert ("计算线程" in status) == (lang == "zh")
+    set_slider(widget, "a1", 50)  # the next input starts a new worker, which shows this input's numbers
+    wait_state(page, "ready")
+    settle(page)
+    assert matrices(widget) == expected_matrices({**START, "a1": 50.0})

@@ -147,7 +147,8 @@ def test_step_0_draws_the_unrotated_body_and_hides_the_step_marks():
     assert out["svg"] == {**out["svg"], **scene_figure(np.eye(3), 35.0, 20.0)}
     hidden = ("rot-axis", "rot-arc", "rot-arrow", "rot-label", "ghost-x", "ghost-y", "ghost-z")
     assert all(out["svg"][k]["visibility"] == "hidden" for k in hidden)
-    assert out["text"] == {"rot-axis-name": "", "turned": "0°"}
+    assert out["text"] == {"rot-axis-name": "", "turned": "0°", "dir-x": "(1.00, 0.00, 0.00)",
+                           "dir-y": "(0.00, 1.00, 0.00)", "dir-z": "(0.00, 0.00, 1.00)"}
 
 
 def test_the_ghost_is_the_frame_before_the_current_step():
@@ -239,8 +240,11 @@ def test_markup_holds_every_live_element_prerendered(fig, lang):
     assert sorted(re.findall(r'data-svg="([^"]+)"', html)) == sorted(data["svg"])
     n = len(FIGURES[fig].steps)
     shown_text = ["rot-axis-name", "turned"] if n else ["rot-axis-name"]  # a static figure turns nothing
+    shown_text += ["dir-x", "dir-y", "dir-z"]  # the figure's description
     assert sorted(re.findall(r'data-text="([^"]+)"', html)) == sorted(shown_text)
-    assert sorted(re.findall(r'data-say="([^"]+)"', html)) == sorted(data["say"])
+    # The lock sentence is shown, and repeated in the figure's description.
+    said = re.findall(r'data-say="([^"]+)"', html)
+    assert sorted(said) == sorted([*data["say"], *(["lock"] if FIGURES[fig].lock else [])])
     strings = {**SHARED[lang], **markup_module.STRINGS[lang]}
     for key, message in data["say"].items():
         assert f'data-say="{key}">{strings[message]}<' in html.replace("&#x27;", "'")

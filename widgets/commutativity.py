@@ -2,7 +2,7 @@
 from .formatting import fmt_angle, fmt_matrix
 from .params import Angle
 from .reproducible import fmt_difference, largest_difference, matmul, rot_deg
-from .scene import figure
+from .scene import body_axes, figure
 
 NAME = "commutativity"
 
@@ -26,7 +26,8 @@ def render(theta, phi, az, el) -> dict:
     largest = largest_difference(xz, zx)
     return {
         "matrices": {"RxRz": fmt_matrix(xz), "RzRx": fmt_matrix(zx), "diff": fmt_matrix(diff)},
-        "text": {"theta": fmt_angle(theta), "phi": fmt_angle(phi), "maxdiff": fmt_difference(largest)},
+        "text": {"theta": fmt_angle(theta), "phi": fmt_angle(phi), "maxdiff": fmt_difference(largest),
+                 **body_axes(xz, "xz-"), **body_axes(zx, "zx-")},
         # Exactly equal only when θ = 0, φ = 0, or both are ±180° (then sin is exactly 0).
         "say": {"verdict": "commute" if largest == 0.0 else "differ"},
         "svg": {**figure(xz, az, el, prefix="xz-"), **figure(zx, az, el, prefix="zx-")},

@@ -11,7 +11,7 @@ from .formatting import fmt_angle, fmt_matrix
 from .params import Angle
 from .projection import View
 from .reproducible import fmt_difference, largest_difference, matmul, rodrigues, rot_deg
-from .scene import figure
+from .scene import body_axes, figure
 
 NAME = "composition-stepper"
 
@@ -66,6 +66,7 @@ def render(a1, a2, step, t, az, el) -> dict:
     svg, text, say = {}, {}, {"step-label": f"step-{n}"}
     for frame in FRAMES:
         svg.update(figure(e[frame], az, el, prefix=f"{frame}-"))
+        text.update(body_axes(e[frame], f"{frame}-"))
         axis = rotation_axis(frame, a1, n)
         shown = "hidden" if n == 0 else "visible"
         svg[f"{frame}-axis"] = {**view.segment(-AXIS_REACH * axis, AXIS_REACH * axis), "visibility": shown}

@@ -7,7 +7,7 @@ from .formatting import fmt, fmt_angle, fmt_matrix
 from .params import Angle
 from .projection import View
 from .reproducible import fmt_difference, largest_difference, matmul, rodrigues, rot_deg
-from .scene import figure
+from .scene import body_axes, figure
 
 NAME = "conjugation"
 
@@ -45,6 +45,7 @@ def render(alpha, beta, az, el) -> dict:
             "axis": "(" + ", ".join(fmt(float(v)) for v in axis) + ")",
             "maxdiff": fmt_difference(largest_difference(m["rodrigues"], m["conjugate"])),
             "maxdiff-product": fmt_difference(largest_difference(m["RypRx"], m["RxRy"])),
+            **body_axes(m["RypRx"]),
         },
         "svg": svg,
     }

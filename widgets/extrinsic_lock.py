@@ -11,7 +11,7 @@ from .gimbals import agreement, circle_paths, lock_sign, parallel, snap
 from .params import Angle
 from .projection import View
 from .rotations import rot
-from .scene import figure
+from .scene import body_axes, figure
 
 NAME = "extrinsic-lock"
 
@@ -59,6 +59,7 @@ def render(a1, a2, a3, az, el) -> dict:
             "combined": fmt_angle(a3 + s * a1),
             "maxdiff": fmt(maxdiff),
             "zx-angle": fmt_angle(between),
+            **body_axes(e),
         },
         "say": {
             "snap": "snap-on" if used != a2 else "snap-off",

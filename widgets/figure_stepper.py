@@ -12,7 +12,7 @@ from .frame_explorer import axis_names
 from .params import Angle, Choice, ParamError
 from .projection import View
 from .rotations import rot
-from .scene import figure as scene_figure
+from .scene import body_axes, figure as scene_figure
 
 
 @dataclass(frozen=True)
@@ -134,7 +134,7 @@ def render(figure, step, t, az, el) -> dict:
     svg["rot-axis"] = view.segment(-1.3 * u, 1.3 * u)
     for key in ("rot-axis", "rot-arc", "rot-arrow", "rot-label"):
         svg[key]["visibility"] = shown(k > 0)
-    text = {"rot-axis-name": step_names(figure)[k - 1] if k else ""}
+    text = {"rot-axis-name": step_names(figure)[k - 1] if k else "", **body_axes(now)}
     if seq.steps:  # figure 1 has no steps, so nothing is turned and nothing shows it
         text["turned"] = fmt_angle(t * seq.steps[k - 1][1] if k else 0.0)
     say = {"step": f"fig{figure}-step{k}"}

@@ -10,6 +10,7 @@ from .gimbals import NEAR, agreement, chain, freedom, lock_sign, parallel, rings
 from .params import Angle
 from .projection import View
 from .rotations import rot
+from .scene import body_axes
 
 NAME = "fourth-gimbal"
 
@@ -63,6 +64,7 @@ def render(alpha, theta, beta, gamma, az, el) -> dict:
             "sv1": fmt(sv[0]), "sv2": fmt(sv[1]), "sv3": fmt(sv[2]),
             "rank": str(rank),
             "rank3": str(rank3),
+            **body_axes(e4),
         },
         "say": {
             "agree": agreement(maxdiff),

@@ -3,7 +3,7 @@ import numpy as np
 
 from .formatting import fmt_angle, fmt_matrix
 from .params import Angle, Choice
-from .scene import figure
+from .scene import body_axes, figure
 from .rotations import FRAMES, SEQUENCES, elementary, euler_matrix, product_order
 
 NAME = "frame-explorer"
@@ -42,4 +42,5 @@ def render(order, frame, a1, a2, a3, az, el) -> dict:
         text[f"E-f{slot + 1}-angle"] = fmt_angle(angles_deg[i])
     matrices = {f"R{i + 1}": fmt_matrix(m) for i, m in enumerate(factors)}
     matrices["E"] = fmt_matrix(e)
+    text.update(body_axes(e))
     return {"matrices": matrices, "text": text, "svg": figure(e, az, el)}

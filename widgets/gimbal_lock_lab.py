@@ -11,6 +11,7 @@ from .gimbals import NEAR, agreement, chain, distinct, dots, freedom, lock_sign,
 from .params import Angle
 from .projection import View
 from .rotations import rot
+from .scene import body_axes
 
 NAME = "gimbal-lock-lab"
 
@@ -102,6 +103,7 @@ def render(alpha, theta, beta, az, el) -> dict:
             "combos": str(len(grid)),
             "orientations": str(len(orientations)),
             "zpoints": str(len(z_first)),
+            **body_axes(e),
         },
         "say": {
             "snap": "snap-on" if used != theta else "snap-off",

@@ -1,6 +1,7 @@
 """The rotated object drawn in every 3D figure: world axes, body axes and a box."""
 import numpy as np
 
+from .formatting import fmt
 from .projection import View
 
 # Half-sizes of the box standing for the rotated object, along body x, y, z.
@@ -36,3 +37,10 @@ def figure(e: np.ndarray, az: float, el: float, prefix: str = "") -> dict:
     return svg
 
 
+
+
+def body_axes(e: np.ndarray, prefix: str = "") -> dict:
+    """Where each body axis points, as world coordinates to 2 decimals, for the figure's
+    description: columns of E, keys `{prefix}dir-x` etc."""
+    return {f"{prefix}dir-{axis}": "(" + ", ".join(fmt(float(v), 2) for v in e[:, i]) + ")"
+            for i, axis in enumerate("xyz")}

@@ -65,9 +65,20 @@ def angle_control(name: str, n: int, value: float, spec, axis_html: str, t: dict
             f'<span class="gl-unit" aria-hidden="true">°</span></div>')
 
 
-def figure_svg(svg: dict, t: dict, uid: str, title: str, prefix: str = "") -> str:
+def axes_desc(values: dict, t: dict, prefix: str = "") -> str:
+    """The sentence saying where the body axes point, its three directions live
+    (widgets.scene.body_axes, keyed with `prefix`)."""
+    sentence = escape(t["axes-desc"])
+    for axis in "xyz":
+        key = f"{prefix}dir-{axis}"
+        sentence = sentence.replace(f"{{{axis}}}", text(key, values[key]))
+    return sentence
+
+
+def figure_svg(svg: dict, values: dict, t: dict, uid: str, title: str, prefix: str = "", more: str = "") -> str:
     """The 3D view of widgets.scene.figure: faces first (painter's slots), then world and
-    body axes with their labels; `prefix` as given to figure()."""
+    body axes with their labels; `prefix` as given to figure(), `values` the widget's text
+    data, `more` any further live description."""
     parts = []
     for slot in range(6):
         key = f"{prefix}face-{slot}"
@@ -78,14 +89,18 @@ def figure_svg(svg: dict, t: dict, uid: str, title: str, prefix: str = "") -> st
             parts.append(f'<line data-svg="{key}" class="gl-{kind} {AXIS_CLASS[axis]}"{attrs(svg[key])}/>')
             parts.append(f'<text data-svg="{key}-label" class="gl-{kind}-label {AXIS_CLASS[axis]}"'
                          f'{attrs(svg[key + "-label"])}>{axis}</text>')
-    return svg_root("".join(parts), uid + prefix, title)
+    desc = axes_desc(values, t, prefix) + (" " + more if more else "")
+    return svg_root("".join(parts), uid + prefix, title, desc)
 
 
-def svg_root(inner: str, uid: str, title: str, orbit: bool = True) -> str:
-    """An SVG figure with a <title>; draggable to orbit the widget's camera when `orbit`."""
+def svg_root(inner: str, uid: str, title: str, desc: str, orbit: bool = True) -> str:
+    """An SVG figure with a <title> and a live <desc> (HTML: its spans are updated like any
+    other; the parser reads a desc's content as HTML); draggable to orbit the widget's camera
+    when `orbit`."""
     role = ' data-role="orbit" tabindex="0"' if orbit else ""
     return (f'<svg class="gl-figure{" gl-orbit" if orbit else ""}"{role} viewBox="0 0 320 320" role="img"'
-            f' aria-labelledby="{uid}-fig-title"><title id="{uid}-fig-title">{escape(title)}</title>'
+            f' aria-labelledby="{uid}-fig-title" aria-describedby="{uid}-fig-desc">'
+            f'<title id="{uid}-fig-title">{escape(title)}</title><desc id="{uid}-fig-desc">{desc}</desc>'
             f'{inner}</svg>')
 
 
@@ -114,9 +129,9 @@ def root(name: str, t: dict, inner: str, extra: dict = None, say_keys=()) -> str
 MESSAGE = '<p class="gl-message" data-role="message" aria-live="polite" hidden></p>'
 
 
-def orbit_view(svg: dict, t: dict, uid: str, title: str) -> str:
+def orbit_view(svg: dict, values: dict, t: dict, uid: str, title: str) -> str:
     """A draggable 3D figure with its hint and reset button."""
-    return (f'<div class="gl-view">{figure_svg(svg, t, uid, title)}'
+    return (f'<div class="gl-view">{figure_svg(svg, values, t, uid, title)}'
             f'<p class="gl-hint">{escape(t["figure-hint"])}'
             f' <button type="button" class="md-button gl-reset" data-role="reset-camera">'
             f'{escape(t["reset-camera"])}</button></p></div>')

@@ -38,7 +38,7 @@ def markup(params: dict, data: dict, spec: dict, t: dict, uid: str) -> str:
     controls = (angle_control("theta", "θ", params["theta"], spec["theta"], "<em>x</em>", t, uid)
                 + angle_control("phi", "φ", params["phi"], spec["phi"], "<em>z</em>", t, uid))
     views = "".join(
-        f'<div class="gl-view">{figure_svg(svg, t, uid, t[f"{key}-figure"], f"{key}-")}'
+        f'<div class="gl-view">{figure_svg(svg, d, t, uid, t[f"{key}-figure"], f"{key}-")}'
         f'<p class="gl-hint">{product}</p></div>'
         for key, product in (("xz", rx + " " + rz), ("zx", rz + " " + rx)))
     mats = (matrix("RxRz", m["RxRz"], f"{rx} {rz}", t) + matrix("RzRx", m["RzRx"], f"{rz} {rx}", t)

@@ -85,7 +85,7 @@ def axis_overlay(frame: str, svg: dict, d: dict) -> str:
 def side(frame: str, data: dict, t: dict, uid: str) -> str:
     d, svg = data["text"], data["svg"]
     title = t["extrinsic-title" if frame == "ext" else "intrinsic-title"]
-    fig = figure_svg(svg, t, uid, t["extrinsic-figure" if frame == "ext" else "intrinsic-figure"], f"{frame}-")
+    fig = figure_svg(svg, d, t, uid, t["extrinsic-figure" if frame == "ext" else "intrinsic-figure"], f"{frame}-")
     fig = fig.replace("</svg>", axis_overlay(frame, svg, d) + "</svg>")  # drawn over the box
     name = "Eext" if frame == "ext" else "Eint"
     return (f'<div class="gl-side"><p class="gl-side-title">{escape(title)}</p>'

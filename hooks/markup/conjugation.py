@@ -40,7 +40,7 @@ def markup(params: dict, data: dict, spec: dict, t: dict, uid: str) -> str:
     controls = (angle_control("alpha", "α", params["alpha"], spec["alpha"], "<em>x</em>", t, uid)
                 + angle_control("beta", "β", params["beta"], spec["beta"], "<em>y′</em>", t, uid)
                 + f'<p>{t["axis"]} {text("axis", d["axis"])}</p>')
-    view = orbit_view(svg, t, uid, t["figure-title"]).replace(
+    view = orbit_view(svg, d, t, uid, t["figure-title"]).replace(
         "</svg>",
         f'<line data-svg="yp-axis" class="gl-turn-axis"{attrs(svg["yp-axis"])}/>'
         f'<text data-svg="yp-axis-label" class="gl-turn-axis-label"{attrs(svg["yp-axis-label"])}>y′</text></svg>')

@@ -2,7 +2,7 @@
 and the body with the two turns that coincide at the lock."""
 from html import escape
 
-from . import AXIS_CLASS, MESSAGE, angle_control, attrs, matrix, root, say, svg_root, text
+from . import AXIS_CLASS, MESSAGE, angle_control, attrs, axes_desc, matrix, root, say, svg_root, text
 from .gimbal_lock_lab import fill
 
 NAME = "extrinsic-lock"
@@ -67,9 +67,10 @@ def element(tag: str, key: str, svg: dict, cls: str = "", body: str = "") -> str
     return f'<{tag} data-svg="{key}"{attrs({"class": cls}) if cls else ""}{attrs(svg[key])}>{escape(body)}</{tag}>'
 
 
-def body_figure(svg: dict, t: dict, uid: str) -> str:
+def body_figure(data: dict, t: dict, uid: str) -> str:
     """The box, world and body axes of scene.figure, with the lock highlight on world x under
     the body axes and the two turns' circles (back halves behind the body)."""
+    svg = data["svg"]
     parts = [element("polygon", f"face-{slot}", svg) for slot in range(6)]
     for axis in "xyz":
         parts.append(element("line", f"world-{axis}", svg, f"gl-world {AXIS_CLASS[axis]}"))
@@ -80,7 +81,8 @@ def body_figure(svg: dict, t: dict, uid: str) -> str:
         parts.append(element("line", f"body-{axis}", svg, f"gl-body {AXIS_CLASS[axis]}"))
         parts.append(element("text", f"body-{axis}-label", svg, f"gl-body-label {AXIS_CLASS[axis]}", axis))
     parts += [element("path", f"spin-{axis}-front", svg) for axis in "xz"]
-    return svg_root("".join(parts), uid, t["figure-title"])
+    desc = f'{axes_desc(data["text"], t)} {say("story", data["say"]["story"], t)}'
+    return svg_root("".join(parts), uid, t["figure-title"], desc)
 
 
 def markup(params: dict, data: dict, spec: dict, t: dict, uid: str) -> str:
@@ -95,7 +97,7 @@ def markup(params: dict, data: dict, spec: dict, t: dict, uid: str) -> str:
                     f' {fill(t["zx-angle"], {"value": strong("zx-angle")})}</p>')
     controls.append(f'<p class="gl-readout gl-verdict" aria-live="polite">{say("story", s["story"], t)}</p>')
     controls.append(MESSAGE)
-    view = (f'<div class="gl-view">{body_figure(data["svg"], t, uid)}'
+    view = (f'<div class="gl-view">{body_figure(data, t, uid)}'
             f'<p class="gl-hint">{escape(t["figure-hint"])} <button type="button" class="md-button gl-reset"'
             f' data-role="reset-camera">{escape(t["reset-camera"])}</button></p></div>')
     m = data["matrices"]

@@ -6,7 +6,7 @@ from html import escape
 from widgets.figure_stepper import FIGURES, step_names
 from widgets.formatting import fmt_angle
 
-from . import AXIS_CLASS, MESSAGE, attrs, root, say, svg_root, text
+from . import AXIS_CLASS, MESSAGE, attrs, axes_desc, root, say, svg_root, text
 
 NAME = "figure-stepper"
 
@@ -93,9 +93,11 @@ STRINGS = {lang: {**WORDS[lang], **step_messages(WORDS[lang]),
                   **{f"caption-{n}": c for n, c in CAPTIONS[lang].items()}} for lang in WORDS}
 
 
-def view_svg(svg: dict, axis_name: str, fig: str, t: dict, uid: str) -> str:
+def view_svg(data: dict, fig: str, t: dict, uid: str) -> str:
     """Box faces, the lock mark, world axes, the previous frame, the step's axis, body axes, then
-    the step's sense of rotation and the lock label on top."""
+    the step's sense of rotation and the lock label on top; described by where the body axes
+    point and, in a lock figure, whether the lock has happened."""
+    svg, axis_name = data["svg"], data["text"]["rot-axis-name"]
     lock = FIGURES[fig].lock
 
     def el(tag, key, cls, inner=None):
@@ -121,7 +123,8 @@ def view_svg(svg: dict, axis_name: str, fig: str, t: dict, uid: str) -> str:
         parts.append(el("path", "lock-arc", "gl-locked-arc"))
         parts.append(el("polygon", "lock-arrow", "gl-locked-arrow"))
         parts.append(f'<text data-svg="lock-label"{attrs(svg["lock-label"])}>{escape(t[f"lock-label-{fig}"])}</text>')
-    return svg_root("".join(parts), uid, t["stepper-title"].format(n=fig))
+    desc = axes_desc(data["text"], t) + (f' {say("lock", data["say"]["lock"], t)}' if lock else "")
+    return svg_root("".join(parts), uid, t["stepper-title"].format(n=fig), desc)
 
 
 def step_controls(n: int, k: int, t: dict, uid: str) -> str:
@@ -151,7 +154,7 @@ def markup(params: dict, data: dict, spec: dict, t: dict, uid: str) -> str:
     if seq.lock:
         controls.append(f'<p class="gl-lock-note">{say("lock", data["say"]["lock"], t)}</p>')
     controls.append(MESSAGE)
-    view = (f'<div class="gl-view">{view_svg(data["svg"], data["text"]["rot-axis-name"], fig, t, uid)}'
+    view = (f'<div class="gl-view">{view_svg(data, fig, t, uid)}'
             f'<p class="gl-hint">{escape(t["figure-hint"])}'
             f' <button type="button" class="md-button gl-reset" data-role="reset-camera">'
             f'{escape(t["reset-camera"])}</button></p></div>')

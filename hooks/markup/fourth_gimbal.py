@@ -2,7 +2,7 @@
 rank of the four rings' Jacobian."""
 from html import escape
 
-from . import MESSAGE, angle_control, matrix, root, say, text
+from . import MESSAGE, angle_control, axes_desc, matrix, root, say, text
 from .gimbal_lock_lab import OMEGAS, fill, ring_figure, sv_table
 
 NAME = "fourth-gimbal"
@@ -89,7 +89,8 @@ def markup(params: dict, data: dict, spec: dict, t: dict, uid: str) -> str:
                               t, uid) for name, letter, axis, what in ANGLES]
     controls.append(f'<p class="gl-readout">{fill(t["used"], {"theta": strong("theta-used"), "beta": strong("beta-used")})}</p>')
     controls.append(MESSAGE)
-    view = (f'<div class="gl-view">{ring_figure(data["svg"], RING_LABELS, uid + "-rings", t["rings-title"])}'
+    rings_desc = f'{say("pairs", s["pairs"], t)} {axes_desc(d, t)}'
+    view = (f'<div class="gl-view">{ring_figure(data["svg"], RING_LABELS, uid + "-rings", t["rings-title"], rings_desc)}'
             f'<p class="gl-hint">{escape(t["figure-hint"])} <button type="button" class="md-button gl-reset"'
             f' data-role="reset-camera">{escape(t["reset-camera"])}</button></p>'
             f'<p class="gl-readout" aria-live="polite">{say("pairs", s["pairs"], t)}</p></div>')

@@ -30,6 +30,6 @@ def markup(params: dict, data: dict, spec: dict, t: dict, uid: str) -> str:
     mats.append(matrix("E", data["matrices"]["E"], f"E = {product}", t))
     camera = {"data-az": f"{params['az']:g}", "data-el": f"{params['el']:g}"}
     inner = (f'<div class="gl-body"><div class="gl-controls">{"".join(controls)}{MESSAGE}</div>'
-             f'{orbit_view(data["svg"], t, uid, t["figure-title"])}</div>'
+             f'{orbit_view(data["svg"], d, t, uid, t["figure-title"])}</div>'
              f'<div class="gl-matrices">{"".join(mats)}</div>')
     return root(NAME, t, inner, camera)

@@ -3,7 +3,7 @@ the degree-of-freedom meter and the trace of the body axes."""
 import json
 from html import escape
 
-from . import MESSAGE, angle_control, attrs, matrix, root, say, svg_root, text
+from . import MESSAGE, angle_control, attrs, axes_desc, matrix, root, say, svg_root, text
 
 NAME = "gimbal-lock-lab"
 SAYS = ("snap-on", "snap-off", "agree-exact", "agree-shown", "agree-no", "nudge-sum", "nudge-diff",
@@ -128,7 +128,7 @@ def nudge_button(da: float, db: float, label: str) -> str:
     return f'<button type="button" class="md-button"{attrs({"data-nudge": deltas})}>{escape(label)}</button>'
 
 
-def ring_figure(svg: dict, labels, uid: str, title: str, prefix: str = "ring") -> str:
+def ring_figure(svg: dict, labels, uid: str, title: str, desc: str, prefix: str = "ring") -> str:
     """Nested rings: backs first, then axles, fronts, pins and axle labels on top."""
     n = range(1, len(labels) + 1)
     el = lambda tag, key, body="": (f'<{tag} data-svg="{key}"{attrs(svg[key])}>{escape(body)}</{tag}>')
@@ -137,7 +137,7 @@ def ring_figure(svg: dict, labels, uid: str, title: str, prefix: str = "ring") -
     parts += [el("path", f"{prefix}{k}-front") for k in n]
     parts += [f'<circle data-svg="{prefix}{k}-pin" r="4.5"{attrs(svg[f"{prefix}{k}-pin"])}></circle>' for k in n]
     parts += [el("text", f"{prefix}{k}-label", labels[k - 1]) for k in n]
-    return svg_root("".join(parts), uid, title)
+    return svg_root("".join(parts), uid, title, desc)
 
 
 def sv_table(data: dict, n: int, top: str, t: dict) -> str:
@@ -149,7 +149,8 @@ def sv_table(data: dict, n: int, top: str, t: dict) -> str:
     return f'<table class="gl-sv"><caption>{escape(t["sv"])}</caption><tbody>{rows}</tbody></table>'
 
 
-def trace_figure(svg: dict, t: dict, uid: str) -> str:
+def trace_figure(data: dict, t: dict, uid: str) -> str:
+    svg = data["svg"]
     parts = [f'<circle data-svg="trace-sphere" class="gl-sphere"{attrs(svg["trace-sphere"])}></circle>']
     for axis in "xyz":
         key = f"trace-world-{axis}"
@@ -162,7 +163,8 @@ def trace_figure(svg: dict, t: dict, uid: str) -> str:
     for axis in "xz":
         key = f"trace-{axis}-tip"
         parts.append(f'<circle data-svg="{key}" class="gl-tip gl-{axis}" r="5.5"{attrs(svg[key])}></circle>')
-    return svg_root("".join(parts), uid, t["trace-title"])
+    desc = f'{say("trace", data["say"]["trace"], t)} {axes_desc(data["text"], t)}'
+    return svg_root("".join(parts), uid, t["trace-title"], desc)
 
 
 def markup(params: dict, data: dict, spec: dict, t: dict, uid: str) -> str:
@@ -183,7 +185,8 @@ def markup(params: dict, data: dict, spec: dict, t: dict, uid: str) -> str:
     controls.append(f'<p class="gl-readout">{fill(t["sums"], {"sum": live("sum"), "diff": live("diff")})}'
                     f'{gap}{say("nudge", s["nudge"], t)}</p>')
     controls.append(MESSAGE)
-    view = (f'<div class="gl-view">{ring_figure(data["svg"], RING_LABELS, uid + "-rings", t["rings-title"])}'
+    rings_desc = f'{say("rings", s["rings"], t)} {axes_desc(d, t)}'
+    view = (f'<div class="gl-view">{ring_figure(data["svg"], RING_LABELS, uid + "-rings", t["rings-title"], rings_desc)}'
             f'<p class="gl-hint">{escape(t["figure-hint"])} <button type="button" class="md-button gl-reset"'
             f' data-role="reset-camera">{escape(t["reset-camera"])}</button></p>'
             f'<p class="gl-readout" aria-live="polite">{say("rings", s["rings"], t)}</p></div>')
@@ -200,7 +203,7 @@ def markup(params: dict, data: dict, spec: dict, t: dict, uid: str) -> str:
              f'<p class="gl-readout gl-verdict" aria-live="polite">{say("dof", s["dof"], t)}</p></section>')
     counts = fill(t["trace-count"], {k: live(k) for k in ("combos", "orientations", "zpoints")})
     trace = (f'<section class="gl-trace"><p class="gl-subhead">{escape(t["trace-head"])}</p>'
-             f'<div class="gl-body"><div class="gl-view">{trace_figure(data["svg"], t, uid + "-trace")}</div>'
+             f'<div class="gl-body"><div class="gl-view">{trace_figure(data, t, uid + "-trace")}</div>'
              f'<div class="gl-controls"><p>{counts}</p><p>{say("trace", s["trace"], t)}</p></div></div></section>')
     camera = {"data-az": f"{params['az']:g}", "data-el": f"{params['el']:g}"}
     inner = (f'<div class="gl-body"><div class="gl-controls">{"".join(controls)}</div>{view}</div>'

@@ -1,11 +1,12 @@
 // Widget runtime: moves data between the page's widgets and one Pyodide worker.
 // All math, formatting and SVG geometry come from Python; this file only copies them in.
+// Loaded async from <head>, and only on pages with widgets (hooks/widget_shortcodes.py): the
+// worker boots while the page is still parsed, and the widgets join it once the DOM is ready.
 (() => {
-  const roots = [...document.querySelectorAll("[data-widget]")];
-  if (!roots.length) return; // a text-only page never starts Python
-
   const here = document.currentScript.src;
   const BOOT_TIMEOUT_MS = 60000;
+  // A call takes milliseconds; one unanswered this long means the worker died without a word.
+  const CALL_TIMEOUT_MS = 10000;
   const ORBIT_DEG_PER_PX = 0.6;
   const ORBIT_KEY_STEP = 5;
   const ANIMATION_MS = 700;
@@ -57,7 +58,9 @@
     call(name, params) {
       const id = this.nextId++;
       return new Promise((resolve, reject) => {
-        this.calls.set(id, { resolve, reject });
+        const timer = setTimeout(() => this.fail("error-crash", ""), CALL_TIMEOUT_MS);
+        const settle = (then) => (value) => { clearTimeout(timer); then(value); };
+        this.calls.set(id, { resolve: settle(resolve), reject: settle(reject) });
         this.worker.postMessage({ type: "call", id, name, params });
       });
     }
@@ -72,9 +75,14 @@
     }
 
     setState(state, reason, detail) {
-      this.state = state;
-      this.reason = reason;
+      Object.assign(this, { state, reason, detail });
       for (const view of this.views) view.engineState(state, reason, detail);
+    }
+
+    // A widget that arrives after the boot began is told where the boot stands.
+    attach(view) {
+      this.views.push(view);
+      view.engineState(this.state, this.reason, this.detail);
     }
   }
 
@@ -359,6 +367,10 @@
   }
 
   const engine = new Engine();
-  engine.views = roots.map((root) => new View(root, engine));
   engine.start();
+  const attachAll = () => {
+    for (const root of document.querySelectorAll("[data-widget]")) engine.attach(new View(root, engine));
+  };
+  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", attachAll);
+  else attachAll();
 })();

@@ -1,6 +1,7 @@
 // Web Worker: boots Pyodide with numpy, imports the `widgets` package, and answers
 // {type: "call", id, name, params} with {type: "result", id, data} — one Python call each.
 const PACKAGES = ["numpy"];
+const SITE_PACKAGES = "/lib/python3.12/site-packages";
 let pyodide = null;
 let api = null;
 
@@ -35,33 +36,37 @@ async function sha256(bytes) {
   return [...digest].map((b) => b.toString(16).padStart(2, "0")).join("");
 }
 
-// Restore Python from the build's memory snapshot (several times faster than initialising
-// it). Pyodide hangs on a damaged snapshot, so it is used only if its sha256 is the one the
-// build recorded; on any problem, Python boots the ordinary way.
-async function loadPython(indexURL) {
+// The optional boot accelerators of scripts/make_boot_assets.mjs: a file's bytes if its sha256
+// is the one the build recorded in boot.json, otherwise null (and Python boots without it).
+async function accelerator(indexURL, name) {
   try {
-    const [bin, meta] = await Promise.all([realFetch(`${indexURL}snapshot.bin`), realFetch(`${indexURL}snapshot.json`)]);
-    if (bin.ok && meta.ok) {
-      const snapshot = new Uint8Array(await bin.arrayBuffer());
-      if ((await meta.json()).sha256 === (await sha256(snapshot))) {
-        return await loadPyodide({ indexURL, packages: PACKAGES, _loadSnapshot: snapshot });
-      }
-    }
+    const [file, meta] = await Promise.all([realFetch(indexURL + name), realFetch(`${indexURL}boot.json`)]);
+    if (!file.ok || !meta.ok) return null;
+    const bytes = new Uint8Array(await file.arrayBuffer());
+    return (await meta.json())[name] === (await sha256(bytes)) ? bytes : null;
   } catch {
-    // fall through to the ordinary boot
+    return null;
   }
-  return loadPyodide({ indexURL, packages: PACKAGES });
+}
+
+// Restore Python from the build's memory snapshot (several times faster than initialising
+// it); Pyodide hangs on a damaged snapshot, hence the check above.
+async function loadPython(indexURL) {
+  const snapshot = await accelerator(indexURL, "snapshot.bin");
+  return loadPyodide({ indexURL, packages: PACKAGES, ...(snapshot && { _loadSnapshot: snapshot }) });
 }
 
 async function boot({ indexURL, widgetsURL }) {
   try {
     importScripts(`${indexURL}pyodide.js`);
-    // The package archive downloads while Pyodide and numpy boot.
-    const [py, archive] = await Promise.all([loadPython(indexURL), fetchBytes(widgetsURL)]);
+    // The package archive and numpy's bytecode download while Pyodide and numpy boot.
+    const [py, archive, numpyPyc] = await Promise.all([
+      loadPython(indexURL), fetchBytes(widgetsURL), accelerator(indexURL, "numpy-pyc.zip")]);
     // Pyodide only logs a package that failed to load; say which one, instead of an ImportError later.
     for (const name of PACKAGES) {
       if (!(name in py.loadedPackages)) throw new Error(`${name} did not load (download or integrity check failed)`);
     }
+    if (numpyPyc) py.unpackArchive(numpyPyc, "zip", { extractDir: SITE_PACKAGES });
     py.unpackArchive(archive, "zip");
     api = py.pyimport("widgets.api");
     pyodide = py;

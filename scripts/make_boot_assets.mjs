@@ -1,0 +1,54 @@
+// What makes the browser's Python boot fast, made once at setup, in Node, by the same Pyodide:
+// - snapshot.bin: a memory snapshot of Python initialised, with the standard-library modules
+//   that numpy and the package loader import already imported (numpy itself is a dynamic
+//   library and cannot be in a snapshot; the worker loads it after the restore);
+// - numpy-pyc.zip: numpy's modules compiled to bytecode (its wheel ships only sources, and
+//   compiling them was most of `import numpy` in the browser), unpacked beside the sources.
+// Usage: node scripts/make_boot_assets.mjs <vendor/pyodide dir>
+import { loadPyodide } from "pyodide";
+import { writeFileSync } from "fs";
+import { resolve } from "path";
+
+const dir = resolve(process.argv[2]);
+const indexURL = `${dir}/`;
+const quiet = { messageCallback: () => {}, errorCallback: (m) => { throw new Error(m); } };
+const modules = (py) => new Set(py.pyimport("sys").modules.keys().toJs());
+
+// Which standard-library modules do loading and importing numpy pull in?
+const probe = await loadPyodide({ indexURL });
+const before = modules(probe);
+await probe.loadPackage("numpy", quiet);
+probe.pyimport("numpy");
+const needed = [...modules(probe)].filter((m) => !before.has(m) && m.split(".")[0] !== "numpy").sort();
+
+// numpy's modules that `import numpy` loads, as unchecked-hash .pyc files: Python uses them
+// without comparing the source's timestamp, which unpacking the wheel resets. Paths are
+// relative to site-packages; the zip's bytes depend only on the sources.
+const pyc = probe.runPython(`
+import importlib.util, io, os, py_compile, sys, sysconfig, zipfile
+site = sysconfig.get_paths()["purelib"]
+sources = sorted(m.__file__ for name, m in list(sys.modules.items())
+                 if name.split(".")[0] == "numpy" and (getattr(m, "__file__", None) or "").endswith(".py"))
+out = io.BytesIO()
+with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
+    for source in sources:
+        compiled = py_compile.compile(source, cfile="/tmp/module.pyc", doraise=True,
+                                      invalidation_mode=py_compile.PycInvalidationMode.UNCHECKED_HASH)
+        info = zipfile.ZipInfo(os.path.relpath(importlib.util.cache_from_source(source), site), (2024, 1, 1, 0, 0, 0))
+        info.compress_type = zipfile.ZIP_DEFLATED
+        with open(compiled, "rb") as f:
+            z.writestr(info, f.read())
+out.getvalue()
+`).toJs();
+writeFileSync(`${dir}/numpy-pyc.zip`, pyc);
+
+const py = await loadPyodide({ indexURL, _makeSnapshot: true });
+for (const name of needed) {
+  try {
+    py.pyimport(name);
+  } catch {
+    // A module that only imports once numpy is there (none expected): it is imported later.
+  }
+}
+writeFileSync(`${dir}/snapshot.bin`, py.makeMemorySnapshot());
+console.log(`make_boot_assets: ${needed.length} modules preimported in snapshot.bin; numpy-pyc.zip ${pyc.length} bytes`);

@@ -1,0 +1,61 @@
+"""Every figure of every widget has a <desc> that says, in the page's language, where the body
+axes point (and, where a figure can lock, whether it has), built from the same live data as
+the rest of the widget."""
+import re
+from html import unescape
+
+import numpy as np
+import pytest
+from hypothesis import given, strategies as st
+
+from hooks import markup
+from tests.live_widgets import messages
+from widgets import api
+from widgets.rotations import euler_matrix
+from widgets.scene import body_axes
+from widgets.params import validate
+
+FIGURE = re.compile(r'<svg class="gl-figure[^"]*"[^>]*aria-describedby="([^"]+)"[^>]*>(.*?)</svg>', re.S)
+CJK = re.compile(r"[\u4e00-\u9fff]")
+angle = st.floats(-180, 180, allow_nan=False)
+
+
+def rendered(name: str, lang: str, given_params: dict):
+    spec = api.WIDGETS[name].PARAMS
+    params = validate(spec, given_params)
+    data = api.WIDGETS[name].render(**params)
+    return markup.render(name, params, data, spec, lang, "w1"), data
+
+
+CASES = [(name, {}) for name in sorted(api.WIDGETS) if name != "figure-stepper"]
+CASES += [("figure-stepper", {"figure": str(n)}) for n in range(1, 9)]
+
+
+@pytest.mark.parametrize("lang", ["zh", "en"])
+@pytest.mark.parametrize("name, given_params", CASES)
+def test_every_figure_is_described_by_live_words_in_its_language(name, given_params, lang):
+    html, data = rendered(name, lang, given_params)
+    figures = FIGURE.findall(html)
+    assert figures, f"{name} draws no figure"
+    t = messages(name, lang)
+    for desc_id, inner in figures:
+        desc = re.search(rf'<desc id="{desc_id}">(.*?)</desc>', inner, re.S)
+        assert desc, f"{name}: aria-describedby={desc_id} names no <desc> in the figure"
+        body = desc.group(1)
+        live = dict(re.findall(r'<span data-text="([^"]+)">([^<]*)</span>', body))
+        assert sorted(k[-5:] for k in live if k.endswith(("dir-x", "dir-y", "dir-z"))) == ["dir-x", "dir-y", "dir-z"]
+        for key, shown in live.items():
+            assert shown == data["text"][key], (name, key)
+        for key, shown in re.findall(r'<span data-say="([^"]+)">([^<]*)</span>', body):
+            assert unescape(shown) == t[data["say"][key]], (name, key)
+        words = unescape(re.sub(r"<[^>]+>", "", body))
+        assert bool(CJK.search(words)) == (lang == "zh"), words
+
+
+@given(angle, angle, angle)
+def test_the_described_directions_are_the_columns_of_e(a1, a2, a3):
+    e = euler_matrix("zyx", "intrinsic", np.radians([a1, a2, a3]))
+    said = body_axes(e, "p-")
+    for i, axis in enumerate("xyz"):
+        numbers = [float(v) for v in said[f"p-dir-{axis}"].strip("()").split(", ")]
+        assert np.allclose(numbers, e[:, i], atol=0.005 + 1e-12)

@@ -1,0 +1,57 @@
+"""A screen reader hears each figure's description change with the figure: where the body
+axes point, and when a lock figure locks, in the page's language."""
+import re
+
+import pytest
+from playwright.sync_api import expect
+
+from tests.live_widgets import ARTICLE, messages
+from tests.pages import settle
+from widgets import api
+
+pytestmark = pytest.mark.page
+
+# The parameters a widget's controls hold now: what the runtime sends to Python.
+PARAMS = """root => {
+  const params = {};
+  for (const s of root.querySelectorAll('select[name]')) params[s.name] = s.value;
+  for (const r of root.querySelectorAll('input[type="range"]')) params[r.name] = Number(r.value);
+  if (root.querySelector('[data-role="orbit"]')) Object.assign(params, { az: Number(root.dataset.az), el: Number(root.dataset.el) });
+  if (root.dataset.animate) params[root.dataset.animate] = 1;
+  return params;
+}"""
+
+
+def described(name: str, params: dict, lang: str, extra_say: str = "") -> str:
+    data, t = api.call(name, params), messages(name, lang)
+    text = data["text"]
+    words = t["axes-desc"].format(x=text["dir-x"], y=text["dir-y"], z=text["dir-z"])
+    return f"{words} {t[data['say'][extra_say]]}" if extra_say else words
+
+
+@pytest.mark.parametrize("lang", list(ARTICLE))
+def test_the_frame_explorer_figure_is_described_live(site, page, lang):
+    site.open(ARTICLE[lang])
+    widget = page.locator('[data-widget="frame-explorer"]').first
+    figure = widget.locator("svg.gl-figure")
+    expect(figure).to_have_accessible_description(described("frame-explorer", widget.evaluate(PARAMS), lang))
+    widget.locator('input[type="range"][name="a2"]').press("End")
+    settle(page)
+    params = widget.evaluate(PARAMS)
+    assert params["a2"] == 180
+    expect(figure).to_have_accessible_description(described("frame-explorer", params, lang))
+
+
+@pytest.mark.parametrize("lang", list(ARTICLE))
+def test_a_lock_figure_says_when_it_has_locked(site, page, lang):
+    page.emulate_media(reduced_motion="reduce")
+    site.open(ARTICLE[lang])
+    widget = page.locator('[data-widget="figure-stepper"]:has(option[value="5"][selected])')
+    figure = widget.locator("svg.gl-figure")
+    t = messages("figure-stepper", lang)
+    expect(figure).to_have_accessible_description(re.compile(re.escape(t["fig5-locked"]) + "$"))
+    widget.locator('input[name="step"]').press("Home")  # back to the unrotated body: no lock yet
+    settle(page)
+    expect(figure).to_have_accessible_description(
+        described("figure-stepper", widget.evaluate(PARAMS), lang, extra_say="lock"))
+    expect(figure).to_have_accessible_description(re.compile(re.escape(t["lock-none"]) + "$"))

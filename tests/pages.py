@@ -27,3 +27,11 @@ def settle(page):
     """Wait until no widget has an update in flight."""
     page.wait_for_function(
         "() => [...document.querySelectorAll('[data-widget]')].every(w => w.getAttribute('aria-busy') !== 'true')")
+
+
+def rendered_text(page, selector: str) -> str:
+    """The text a reader sees in `selector` once every block has been scrolled past: the
+    article skips rendering off-screen blocks (content-visibility), and innerText only holds
+    rendered text."""
+    page.add_style_tag(content=".md-content__inner > * { content-visibility: visible !important; }")
+    return page.locator(selector).inner_text()

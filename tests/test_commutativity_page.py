@@ -25,7 +25,7 @@ def test_prerendered_equals_live_and_every_setting_matches_cpython(browser, site
     params = dict(START)
     slider = lambda name: widget.locator(f'input[type="range"][name="{name}"]')
     number = lambda name: widget.locator(f'input[type="number"][name="{name}"]')
-    verdict = lambda: widget.locator('[data-say="verdict"]').inner_text()
+    verdict = lambda: widget.locator('[data-say="verdict"]').text_content()
     assert verdict() == t["differ"]
 
     number("theta").fill("0")

@@ -43,7 +43,7 @@ def test_prerendered_equals_live_and_every_step_and_setting_matches_cpython(brow
     assert seen[-1] == 40.0 and seen == sorted(seen), seen
     assert len({s for s in seen if 0 < s < 40}) >= 2, seen
     assert slider("step").input_value() == "1"
-    assert widget.locator('[data-say="step-label"]').inner_text() == t["step-1"]
+    assert widget.locator('[data-say="step-label"]').text_content() == t["step-1"]
     assert geometry(state, "ext-axis") == geometry(state, "int-axis")  # both turn about x
 
     page.emulate_media(reduced_motion="reduce")  # from here on a step lands at once
@@ -55,7 +55,7 @@ def test_prerendered_equals_live_and_every_step_and_setting_matches_cpython(brow
     button("step-prev").click()
     params["step"] = 0.0
     state = wait_and_check(page, widget, NAME, params, lang, "step 0")
-    assert widget.locator('[data-say="ext-axis"]').inner_text() == t["axis-none"]
+    assert widget.locator('[data-say="ext-axis"]').text_content() == t["axis-none"]
     assert state["svg"]["ext-axis"][0]["visibility"] == "hidden"
     assert state["matrices"]["Eext"] == ["1.0000", "0.0000", "0.0000", "0.0000", "1.0000",
                                          "0.0000", "0.0000", "0.0000", "1.0000"]
@@ -66,7 +66,7 @@ def test_prerendered_equals_live_and_every_step_and_setting_matches_cpython(brow
     params.update(step=2.0, a2=55.0)
     state = wait_and_check(page, widget, NAME, params, lang, "End on step, arrows on a2")
     assert number("a2").input_value() == "55"
-    assert widget.locator('[data-say="int-axis"]').inner_text() == t["axis-body-y"]
+    assert widget.locator('[data-say="int-axis"]').text_content() == t["axis-body-y"]
     assert geometry(state, "int-axis") != geometry(state, "ext-axis")  # y′ has left world y
     assert widget.locator('[data-attrs="form-2"]').first.is_visible()
     assert widget.locator('[data-attrs="form-1"]').first.is_hidden()

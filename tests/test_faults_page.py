@@ -18,7 +18,7 @@ EXPECTED_NOISE = [r"status of 404", r"HTTP 404", r"(?i)failed to (load|fetch)", 
 def error_shown(page, lang, reason):
     widget = page.locator('[data-widget="frame-explorer"]').first
     msg = widget.evaluate("w => JSON.parse(w.dataset.messages)")
-    status = widget.locator('[data-role="status"]').inner_text()
+    status = widget.locator('[data-role="status"]').text_content()
     assert status.startswith(msg["status-error"])
     assert msg[reason] in status
     assert ("无法" in status) == (lang == "zh")
@@ -52,7 +52,7 @@ def test_a_corrupted_wheel_fails_the_integrity_check(site, page, guard, lang):
 
     page.route("**/numpy-*.whl", corrupt)
     site.open(ARTICLE[lang], state="error")
-    status = error_shown(page, lang, "error-load").locator('[data-role="status"]').inner_text()
+    status = error_shown(page, lang, "error-load").locator('[data-role="status"]').text_content()
     assert "integrity" in status
 
 
@@ -135,7 +135,8 @@ def test_the_worker_refuses_anything_but_known_widgets_with_valid_parameters(sit
 
 
 @pytest.mark.parametrize("fault", ["missing", "corrupted"])
-def test_without_a_usable_snapshot_python_boots_the_ordinary_way(site, page, guard, fault):
+@pytest.mark.parametrize("accelerator", ["snapshot.bin", "numpy-pyc.zip"])
+def test_without_a_usable_boot_accelerator_python_boots_without_it(site, page, guard, accelerator, fault):
     for noise in EXPECTED_NOISE + [r"(?i)snapshot", r"(?i)magic"]:
         guard.allow(noise)
     seen = []
@@ -147,10 +148,15 @@ def test_without_a_usable_snapshot_python_boots_the_ordinary_way(site, page, gua
         else:
             route.fulfill(status=200, body=b"\0" * 4096, headers={"content-type": "application/octet-stream"})
 
-    page.route("**/snapshot.bin", answer)
+    page.route(f"**/{accelerator}", answer)
     site.open(ARTICLE["en"])
     assert seen
     assert matrices(page.locator('[data-widget="frame-explorer"]').first) == expected_matrices(START)
+    worker = next(w for w in page.workers if "widgets/worker.js" in w.url)
+    # numpy imported from its shipped bytecode exactly when that zip was usable.
+    has_pyc = worker.evaluate("""() => pyodide.runPython(
+        "import importlib.util, os, numpy; os.path.exists(importlib.util.cache_from_source(numpy.__file__))")""")
+    assert has_pyc == (accelerator != "numpy-pyc.zip")
 
 
 def set_slider(widget, name: str, value: float):

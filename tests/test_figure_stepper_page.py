@@ -66,7 +66,7 @@ def test_prerendered_equals_live_equals_cpython_for_every_figure(browser, site, 
         assert widget.get_attribute("data-state") == "ready", fig
         live = assert_shows(widget, lang, {"figure": fig, "step": float(len(FIGURES[fig].steps)), **HOME}, fig)
         assert live == prerendered, fig
-        caption = widget.locator("figcaption").inner_text()
+        caption = widget.locator("figcaption").text_content()
         assert caption.startswith(f"图 {fig}" if lang == "zh" else f"Figure {fig}."), fig
         assert STRINGS[lang][f"caption-{fig}"] in caption, fig
 

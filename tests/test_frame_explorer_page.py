@@ -24,7 +24,7 @@ def explorer(site, lang):
 def test_goes_live_and_says_so_in_the_page_language(explorer, lang):
     page, widget = explorer
     assert widget.get_attribute("data-state") == "ready"
-    status = widget.locator('[data-role="status"]').inner_text()
+    status = widget.locator('[data-role="status"]').text_content()
     assert ("已就绪" in status) if lang == "zh" else status.startswith("Live")
     assert widget.locator('[data-role="retry"]').is_hidden()
 
@@ -86,13 +86,13 @@ def test_every_cell_matches_cpython_across_settings_driven_by_the_controls(explo
 
 def test_axis_labels_follow_the_order_and_frame(explorer):
     page, widget = explorer
-    label = lambda n: widget.locator(f'[data-text="a{n}-axis"]').first.inner_text()
+    label = lambda n: widget.locator(f'[data-text="a{n}-axis"]').first.text_content()
     assert [label(n) for n in (1, 2, 3)] == ["x", "y′", "z″"]
     widget.locator('select[name="order"]').select_option("zyx")
     widget.locator('select[name="frame"]').select_option("extrinsic")
     settle(page)
     assert [label(n) for n in (1, 2, 3)] == ["z", "y", "x"]
-    product = widget.locator('[data-matrix="E"]').locator("xpath=..").locator("figcaption").inner_text()
+    product = widget.locator('[data-matrix="E"]').locator("xpath=..").locator("figcaption").text_content()
     assert re.sub(r"\s+", "", product) == "E=Rx(20°)Ry(90°)Rz(30°)"
 
 
@@ -160,10 +160,10 @@ def test_bad_input_shows_its_message_and_keeps_the_last_valid_state(explorer, co
             assert matrices(widget) == expected_matrices({**START, "a1": a1}), case
             continue
         assert message.is_visible(), case
-        assert message.inner_text() == messages[key].replace("{lo}", "-180").replace("{hi}", "180"), case
+        assert message.text_content() == messages[key].replace("{lo}", "-180").replace("{hi}", "180"), case
         assert field.get_attribute("aria-invalid") == ("true" if a1 == START["a1"] else None), case
         assert matrices(widget) == expected_matrices({**START, "a1": a1}), case
-        assert "NaN" not in widget.inner_text() and "Infinity" not in widget.inner_text(), case
+        assert "NaN" not in widget.text_content() and "Infinity" not in widget.text_content(), case
         field.fill("30")  # a valid value, and leaving the field, clear the message
         field.blur()
         settle(page)

@@ -6,7 +6,7 @@ import sys
 import pytest
 
 from tests.conftest import wait_state
-from tests.pages import ARTICLE
+from tests.pages import ARTICLE, rendered_text
 
 pytestmark = pytest.mark.page
 PAGES = ["/", "/article/", "/en/", "/en/article/"]
@@ -69,6 +69,6 @@ def test_a_csp_violation_is_reported_and_blocked(site, page, guard):
 @pytest.mark.parametrize("path", PAGES)
 def test_no_nan_undefined_or_object_text_on_any_page(site, page, path):
     site.open(path)
-    text = page.locator("body").inner_text()
+    text = rendered_text(page, "body")
     for bad in ("NaN", "undefined", "[object Object]"):
         assert bad not in text

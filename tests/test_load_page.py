@@ -1,5 +1,6 @@
-"""A thousand rapid inputs on every widget of the article: the last one wins, and what is
-shown afterwards is exactly what CPython computes for the final state."""
+"""A thousand rapid inputs on every widget of the article: the last one wins, what is shown
+afterwards is exactly what CPython computes for the final state, and memory stays bounded:
+no PyProxy is left alive in the worker, and the page's heap does not grow."""
 import pytest
 
 from tests.live_widgets import assert_shows, read
@@ -40,9 +41,13 @@ def test_a_thousand_rapid_inputs_on_every_widget_end_in_the_cpython_state(site, 
     count = widgets.count()
     assert count >= 10
     heap_before = page.evaluate("() => performance.memory.usedJSHeapSize")
+    worker = next(w for w in page.workers if "widgets/worker.js" in w.url)
+    # Pyodide's own bookkeeping: every PyProxy made from now on, until it is destroyed.
+    worker.evaluate("() => pyodide._module.enable_pyproxy_allocation_tracing()")
     for index in range(count):
         name, params = page.evaluate(HAMMER, [index, INPUTS])
         settle(page)
         assert_shows(read(widgets.nth(index)), name, params, "en", f"{name} #{index}")
+    assert worker.evaluate("() => pyodide._module.pyproxy_alloc_map.size") == 0, "PyProxies left alive"
     growth = page.evaluate("() => performance.memory.usedJSHeapSize") - heap_before
     assert growth < 50 * 2**20, f"page heap grew by {growth / 2**20:.1f} MiB"

@@ -4,7 +4,7 @@ import re
 import pytest
 
 from tests.conftest import wait_state
-from tests.pages import ARTICLE, expected_matrices, matrices
+from tests.pages import ARTICLE, expected_matrices, matrices, rendered_text
 
 pytestmark = pytest.mark.page
 START = {"order": "xyz", "frame": "intrinsic", "a1": 30.0, "a2": 90.0, "a3": 20.0}
@@ -15,7 +15,7 @@ def test_math_is_typeset_with_no_raw_tex_left_visible(site, lang):
     page = site.open(ARTICLE[lang])
     assert page.locator(".katex-display").count() >= 10
     assert page.locator(".katex-error").count() == 0
-    text = page.locator("article").inner_text()
+    text = rendered_text(page, "article")
     for raw in ("$$", "\\(", "\\[", "\\begin", "\\frac"):
         assert raw not in text
     # KaTeX's fonts are the self-hosted ones and they loaded.
@@ -57,7 +57,7 @@ def test_a_missing_wheel_gives_a_translated_error_keeps_the_numbers_and_retry_re
     page.route("**/numpy-*.whl", lambda r: r.fulfill(status=404, body="missing"))
     site.open(ARTICLE[lang], state="error")
     widget = page.locator('[data-widget="frame-explorer"]').first
-    status = widget.locator('[data-role="status"]').inner_text()
+    status = widget.locator('[data-role="status"]').text_content()
     expected = widget.evaluate("w => JSON.parse(w.dataset.messages)['status-error']")
     assert status.startswith(expected)
     assert ("无法" in status) if lang == "zh" else ("could not start" in status)

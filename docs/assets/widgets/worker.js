@@ -53,7 +53,15 @@ async function accelerator(indexURL, name) {
 // it); Pyodide hangs on a damaged snapshot, hence the check above.
 async function loadPython(indexURL) {
   const snapshot = await accelerator(indexURL, "snapshot.bin");
-  return loadPyodide({ indexURL, packages: PACKAGES, ...(snapshot && { _loadSnapshot: snapshot }) });
+  if (snapshot) {
+    try {
+      return await loadPyodide({ indexURL, packages: PACKAGES, _loadSnapshot: snapshot });
+    } catch {
+      // A failed snapshot boot (a missing lockfile, say) can leave a rejection unhandled;
+      // the ordinary boot below fails again and reports it properly.
+    }
+  }
+  return loadPyodide({ indexURL, packages: PACKAGES });
 }
 
 async function boot({ indexURL, widgetsURL }) {

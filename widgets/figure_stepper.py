@@ -3,7 +3,7 @@
 Step k applies the first k rotations of the figure's sequence, the k-th only by the fraction t
 of its angle (the runtime animates t from 0 to 1 when the step changes).
 """
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -15,8 +15,7 @@ from .rotations import rot
 from .scene import body_axes, figure as scene_figure
 
 
-@dataclass(frozen=True)
-class Sequence:
+class Sequence(NamedTuple):
     frame: str          # "intrinsic": about the moved body axes; "extrinsic": about the world axes
     steps: tuple        # (axis, angle in degrees), in the order applied
     lock: bool = False  # mark the world x axis once the body z axis lies on it
@@ -35,7 +34,6 @@ FIGURES = {
 MAX_STEPS = max(len(s.steps) for s in FIGURES.values())
 
 
-@dataclass(frozen=True)
 class Count(Angle):
     """A whole number within [lo, hi]: a step is either taken or not."""
 

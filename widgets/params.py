@@ -1,7 +1,7 @@
 """Parameter specs and their validation, shared by the build hook and the worker."""
 import math
 import re
-from dataclasses import dataclass
+from typing import NamedTuple
 
 # A plain decimal: what a shortcode may hold and what the worker accepts in a string.
 _DECIMAL = re.compile(r"[+-]?(\d+(\.\d*)?|\.\d+)")
@@ -15,8 +15,9 @@ class ParamError(ValueError):
         self.code, self.param, self.value = code, param, value
 
 
-@dataclass(frozen=True)
-class Angle:
+# NamedTuple, not a dataclass: numpy has already imported typing, and a dataclass compiles its
+# methods at import, which cost ~50 ms of the browser's boot.
+class Angle(NamedTuple):
     lo: float
     hi: float
     default: float
@@ -33,8 +34,7 @@ class Angle:
         return float(value)
 
 
-@dataclass(frozen=True)
-class Choice:
+class Choice(NamedTuple):
     values: tuple
     default: str
 

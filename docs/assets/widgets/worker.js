@@ -50,18 +50,17 @@ async function accelerator(indexURL, name) {
 }
 
 // Restore Python from the build's memory snapshot (several times faster than initialising
-// it); Pyodide hangs on a damaged snapshot, hence the check above.
+// it); Pyodide hangs on a damaged snapshot, hence the hash check. The snapshot is handed over
+// as a promise, so that Pyodide fetches its own files while the snapshot downloads; if the
+// snapshot turns out unusable, or the boot from it fails (a missing lockfile can leave a
+// rejection unhandled there), Python boots once more the ordinary way, which reports errors.
 async function loadPython(indexURL) {
-  const snapshot = await accelerator(indexURL, "snapshot.bin");
-  if (snapshot) {
-    try {
-      return await loadPyodide({ indexURL, packages: PACKAGES, _loadSnapshot: snapshot });
-    } catch {
-      // A failed snapshot boot (a missing lockfile, say) can leave a rejection unhandled;
-      // the ordinary boot below fails again and reports it properly.
-    }
+  const snapshot = accelerator(indexURL, "snapshot.bin").then((bytes) => bytes || Promise.reject(new Error("no snapshot")));
+  try {
+    return await loadPyodide({ indexURL, packages: PACKAGES, _loadSnapshot: snapshot });
+  } catch {
+    return loadPyodide({ indexURL, packages: PACKAGES });
   }
-  return loadPyodide({ indexURL, packages: PACKAGES });
 }
 
 async function boot({ indexURL, widgetsURL }) {

@@ -11,7 +11,6 @@ import gzip
 import http.server
 import shutil
 import statistics
-import subprocess
 import sys
 import tempfile
 import threading
@@ -73,9 +72,11 @@ DRAG = """
   const range = root.querySelector('input[type="range"][name="a1"]');
   const cell = root.querySelector('[data-matrix="E"] [data-cell="4"]');
   const waiting = [], latencies = [];
+  let painted = 0;  // the frame after the latest DOM update
   new MutationObserver(() => {
     const now = performance.now();
     while (waiting.length) latencies.push(now - waiting.shift());
+    requestAnimationFrame(() => { painted = performance.now(); });
   }).observe(cell, { childList: true, characterData: true, subtree: true });
   const total = hz * seconds;
   let sent = 0;
@@ -86,8 +87,8 @@ DRAG = """
     if (++sent < total) return setTimeout(tick, 1000 / hz);
     const last = performance.now();
     const settle = () => {
-      if (root.getAttribute("aria-busy") === "true" || waiting.length) return requestAnimationFrame(settle);
-      requestAnimationFrame(() => resolve({ latencies, backlog: performance.now() - last }));
+      if (root.getAttribute("aria-busy") === "true" || waiting.length || painted < last) return requestAnimationFrame(settle);
+      requestAnimationFrame(() => resolve({ latencies, backlog: painted - last }));
     };
     settle();
   };

@@ -1,25 +1,59 @@
-"""Reading a widget's rendered state out of the page, and what CPython says it should be."""
+"""Page-test helpers: a widget's whole rendered state read out of the page, checks that it is
+what CPython computes (every message in the page's language), and the controls driven."""
+from playwright.sync_api import TimeoutError as PlaywrightTimeout
+
+from hooks.markup import MODULES
+from hooks.strings import STRINGS
 from widgets import api
 
 ARTICLE = {"zh": "/article/", "en": "/en/article/"}
 
-READ_MATRICES = """root => Object.fromEntries([...root.querySelectorAll('[data-matrix]')].map(
-    m => [m.dataset.matrix, [...m.querySelectorAll('[data-cell]')].map(c => c.textContent)]))"""
-READ_SVG = """root => Object.fromEntries([...root.querySelectorAll('[data-svg]')].map(
-    el => [el.dataset.svg, Object.fromEntries([...el.attributes].map(a => [a.name, a.value]))]))"""
-READ_TEXT = """root => [...root.querySelectorAll('[data-text]')].map(el => [el.dataset.text, el.textContent])"""
+# Everything the runtime may rewrite (cells, live text, chosen messages, SVG and other
+# attributes, each key with every element that shows it), and the sliders' and fields' values.
+READ = """root => {
+  const group = (attr, read) => {
+    const out = {};
+    for (const el of root.querySelectorAll(`[${attr}]`)) (out[el.getAttribute(attr)] ||= []).push(read(el));
+    return out;
+  };
+  const attributes = el => Object.fromEntries([...el.attributes].map(a => [a.name, a.value]));
+  return {
+    matrices: Object.fromEntries([...root.querySelectorAll('[data-matrix]')].map(
+      m => [m.dataset.matrix, [...m.querySelectorAll('[data-cell]')].map(c => c.textContent)])),
+    text: group('data-text', el => el.textContent),
+    say: group('data-say', el => el.textContent),
+    svg: group('data-svg', attributes),
+    attrs: group('data-attrs', attributes),
+    inputs: Object.fromEntries([...root.querySelectorAll('input[type="number"]')].map(el => [el.name, el.value])),
+    ranges: Object.fromEntries([...root.querySelectorAll('input[type="range"]')].map(el => [el.name, el.value])),
+  };
+}"""
+
+# True once the widget is idle and shows the wanted cells and texts.
+SHOWS = """([name, index, want]) => {
+  const root = document.querySelectorAll(`[data-widget="${name}"]`)[index];
+  if (root.getAttribute('aria-busy') === 'true') return false;
+  for (const [m, cells] of Object.entries(want.matrices)) {
+    const shown = [...root.querySelectorAll(`[data-matrix="${m}"] [data-cell]`)].map(c => c.textContent);
+    if (shown.join('|') !== cells.join('|')) return false;
+  }
+  for (const [key, value] of Object.entries(want.text)) {
+    for (const el of root.querySelectorAll(`[data-text="${key}"]`)) if (el.textContent !== value) return false;
+  }
+  return true;
+}"""
+
+
+def read(widget) -> dict:
+    return widget.evaluate(READ)
 
 
 def matrices(widget) -> dict:
-    return widget.evaluate(READ_MATRICES)
-
-
-def snapshot(widget) -> dict:
-    """Everything the runtime may rewrite: cells, live text and SVG attributes."""
-    return {"matrices": matrices(widget), "svg": widget.evaluate(READ_SVG), "text": widget.evaluate(READ_TEXT)}
+    return read(widget)["matrices"]
 
 
 def expected_matrices(params: dict) -> dict:
+    """frame-explorer's matrices, as CPython computes them."""
     return api.call("frame-explorer", params)["matrices"]
 
 
@@ -35,3 +69,80 @@ def rendered_text(page, selector: str) -> str:
     rendered text."""
     page.add_style_tag(content=".md-content__inner > * { content-visibility: visible !important; }")
     return page.locator(selector).inner_text()
+
+
+def geometry(state: dict, key: str) -> dict:
+    """Where the first element drawn for `key` lies: its attributes but its name and class."""
+    return {a: v for a, v in state["svg"][key][0].items() if a not in ("data-svg", "class")}
+
+
+def messages(name: str, lang: str) -> dict:
+    return {**STRINGS[lang], **MODULES[name].STRINGS[lang]}
+
+
+def assert_shows(state: dict, name: str, params: dict, lang: str, label: str = ""):
+    """Every displayed number, text, message and attribute is CPython's for `params`."""
+    data = api.call(name, params)
+    t = messages(name, lang)
+    assert "error" not in data, data
+    assert state["matrices"] == data.get("matrices", {}), label
+    for kind in ("text", "say", "svg", "attrs"):
+        assert set(state[kind]) == set(data.get(kind, {})), (label, kind)
+    for key, shown in state["text"].items():
+        assert shown == [data["text"][key]] * len(shown), (label, key)
+    for key, shown in state["say"].items():
+        assert shown == [t[data["say"][key]]] * len(shown), (label, key)
+    for kind in ("svg", "attrs"):
+        for key, elements in state[kind].items():
+            for attrs in elements:
+                assert {a: attrs.get(a) for a in data[kind][key]} == data[kind][key], (label, kind, key)
+
+
+def assert_matches(widget, name: str, params: dict, label: str = "") -> dict:
+    """What the widget shows now is CPython's for `params`, in the page's language; returns it."""
+    state = read(widget)
+    assert_shows(state, name, params, widget.evaluate("w => document.documentElement.lang"), label)
+    return state
+
+
+def wait_and_check(page, widget, name: str, params: dict, lang: str, label: str, index: int = 0) -> dict:
+    """Wait (never sleep) until the widget shows CPython's cells and texts, then check everything."""
+    data = api.call(name, params)
+    want = {"matrices": data.get("matrices", {}), "text": data.get("text", {})}
+    try:
+        page.wait_for_function(SHOWS, arg=[name, index, want], timeout=15_000)
+    except PlaywrightTimeout:
+        pass  # the full comparison below says what differs
+    state = read(widget)
+    assert_shows(state, name, params, lang, label)
+    return state
+
+
+def prerendered(browser, url: str, name: str) -> dict:
+    """The widget's state as built, read from `url` in a context without JavaScript."""
+    static = browser.new_context(java_script_enabled=False)
+    try:
+        page = static.new_page()
+        page.goto(url)
+        widget = page.locator(f'[data-widget="{name}"]').first
+        assert widget.get_attribute("data-state") == "static"
+        return read(widget)
+    finally:
+        static.close()
+
+
+def fill(page, widget, name: str, value: str):
+    widget.locator(f'input[type="number"][name="{name}"]').fill(value)
+    settle(page)
+
+
+def press(page, widget, name: str, key: str, times: int = 1):
+    slider = widget.locator(f'input[type="range"][name="{name}"]')
+    for _ in range(times):
+        slider.press(key)
+    settle(page)
+
+
+def nudge(page, widget, deltas: str):
+    widget.locator(f"button[data-nudge='{deltas}']").click()
+    settle(page)

@@ -2,7 +2,7 @@
 controls, each equal to CPython, in both languages."""
 import pytest
 
-from tests.live_widgets import ARTICLE, assert_shows, geometry, prerendered, read, wait_and_check
+from tests.pages import ARTICLE, assert_shows, geometry, prerendered, read, wait_and_check
 
 pytestmark = pytest.mark.page
 NAME = "conjugation"
@@ -15,7 +15,7 @@ def lang(request):
 
 
 def test_prerendered_equals_live_and_every_setting_matches_cpython(browser, site, lang):
-    before = prerendered(browser, site.url, lang, NAME)
+    before = prerendered(browser, site.url + ARTICLE[lang], NAME)
     assert_shows(before, NAME, START, lang, "prerendered")
     page = site.open(ARTICLE[lang])
     widget = page.locator(f'[data-widget="{NAME}"]').first

@@ -2,8 +2,7 @@
 its controls the lock highlight comes and goes with a2."""
 import pytest
 
-from tests.gimbal_pages import assert_matches, fill, press, static_snapshot
-from tests.pages import ARTICLE
+from tests.pages import ARTICLE, assert_matches, fill, prerendered, press
 
 pytestmark = pytest.mark.page
 NAME = "extrinsic-lock"
@@ -12,28 +11,28 @@ START = {"a1": 20.0, "a2": 90.0, "a3": 30.0}
 
 @pytest.mark.parametrize("lang", ("zh", "en"))
 def test_extrinsic_lock_follows_its_controls_and_equals_cpython(browser, site, lang):
-    before = static_snapshot(browser, site.url + ARTICLE[lang], NAME)
+    before = prerendered(browser, site.url + ARTICLE[lang], NAME)
     page = site.open(ARTICLE[lang])
     widget = page.locator(f'[data-widget="{NAME}"]').first
     params = dict(START)
     live = assert_matches(widget, NAME, params, "live start")
     assert live == before, "prerendered state differs from the live one"
-    assert "gl-locked" in live["svg"]["lock-line"]["class"]
+    assert "gl-locked" in live["svg"]["lock-line"][0]["class"]
     lock_line = widget.locator('[data-svg="lock-line"]')
     assert lock_line.is_visible()
 
     fill(page, widget, "a2", "45")
     params["a2"] = 45.0
     free = assert_matches(widget, NAME, params, "a2 45")
-    assert "gl-locked" not in free["svg"]["lock-line"]["class"] and lock_line.is_hidden()
+    assert "gl-locked" not in free["svg"]["lock-line"][0]["class"] and lock_line.is_hidden()
 
     press(page, widget, "a3", "ArrowRight", 5)
     params["a3"] = 35.0
     turned = assert_matches(widget, NAME, params, "a3 35")
-    assert turned["svg"]["body-z"]["x2"] != free["svg"]["body-z"]["x2"]
+    assert turned["svg"]["body-z"][0]["x2"] != free["svg"]["body-z"][0]["x2"]
 
     fill(page, widget, "a2", "-90")
     params["a2"] = -90.0
     minus = assert_matches(widget, NAME, params, "a2 -90")
-    assert dict(minus["text"])["combined"] == "15°" and dict(minus["text"])["maxdiff"] == "0.0000"
+    assert minus["text"]["combined"][0] == "15°" and minus["text"]["maxdiff"][0] == "0.0000"
     assert lock_line.is_visible()

@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, strategies as st
 
 from hooks import markup
-from tests.live_widgets import messages
+from tests.pages import messages
 from widgets import api
 from widgets.rotations import euler_matrix
 from widgets.scene import body_axes

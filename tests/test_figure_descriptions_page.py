@@ -5,8 +5,7 @@ import re
 import pytest
 from playwright.sync_api import expect
 
-from tests.live_widgets import ARTICLE, messages
-from tests.pages import settle
+from tests.pages import ARTICLE, messages, settle
 from widgets import api
 
 pytestmark = pytest.mark.page

@@ -5,24 +5,13 @@ import re
 import pytest
 
 from hooks.markup.figure_stepper import STRINGS
-from hooks.strings import STRINGS as SHARED
-from tests.pages import ARTICLE, settle
+from tests.pages import ARTICLE, assert_shows as assert_state, read, settle
 from widgets import api
 from widgets.figure_stepper import FIGURES, NAME
 
 pytestmark = pytest.mark.page
 LANGS = ("zh", "en")
 HOME = {"t": 1.0, "az": 35.0, "el": 20.0}
-# Everything the runtime may rewrite in a figure, plus the step slider's value.
-READ = """root => ({
-    svg: Object.fromEntries([...root.querySelectorAll('[data-svg]')].map(
-        el => [el.dataset.svg, Object.fromEntries([...el.attributes].map(a => [a.name, a.value]))])),
-    text: Object.fromEntries([...root.querySelectorAll('[data-text]')].map(el => [el.dataset.text, el.textContent])),
-    say: Object.fromEntries([...root.querySelectorAll('[data-say]')].map(el => [el.dataset.say, el.textContent])),
-    step: (root.querySelector('input[name="step"]') || {}).value || null,
-})"""
-
-
 @pytest.fixture(params=LANGS)
 def lang(request):
     return request.param
@@ -35,17 +24,13 @@ def figure(page, fig: str):
     return widget
 
 
-def assert_shows(widget, lang: str, params: dict, label: str):
-    """The figure shows exactly what CPython computes for `params`, in the page's language."""
-    got = widget.evaluate(READ)
-    data = api.call(NAME, params)
-    strings = {**SHARED[lang], **STRINGS[lang]}
-    for key, attrs in data["svg"].items():
-        assert {a: got["svg"][key].get(a) for a in attrs} == attrs, (label, key)
-    assert got["text"] == {k: data["text"][k] for k in got["text"]}, label
-    assert got["say"] == {k: strings[v] for k, v in data["say"].items()}, label
+def assert_shows(widget, lang: str, params: dict, label: str) -> dict:
+    """The figure shows exactly what CPython computes for `params`, in the page's language,
+    and its step slider (if it has steps) stands at the step."""
+    got = read(widget)
+    assert_state(got, NAME, params, lang, label)
     n = len(FIGURES[params["figure"]].steps)
-    assert got["step"] == (f"{params['step']:g}" if n else None), label
+    assert got["ranges"].get("step") == (f"{params['step']:g}" if n else None), label
     return got
 
 
@@ -55,7 +40,7 @@ def test_prerendered_equals_live_equals_cpython_for_every_figure(browser, site, 
     static_page.goto(site.url + ARTICLE[lang])
     widgets = static_page.locator(f'[data-widget="{NAME}"]')
     assert widgets.count() == len(FIGURES)
-    before = [figure(static_page, fig).evaluate(READ) for fig in FIGURES]
+    before = [read(figure(static_page, fig)) for fig in FIGURES]
     assert {figure(static_page, fig).get_attribute("data-state") for fig in FIGURES} == {"static"}
     static.close()
 
@@ -96,9 +81,9 @@ def test_stepping_with_the_buttons_and_slider_keys_matches_cpython(page, site, l
                                  (nxt.click, 2.0, "next at the last step stays"),
                                  (lambda: slider.press("Home"), 0.0, "Home"), (nxt.click, 1.0, "next")]:
             shown = step(action, k, label)
-            if k != float(last["step"]):  # a new step redraws the body
-                assert shown["svg"]["body-z"]["x2"] != last["svg"]["body-z"]["x2"] or \
-                    shown["svg"]["body-x"]["y2"] != last["svg"]["body-x"]["y2"], (fig, label)
+            if k != float(last["ranges"]["step"]):  # a new step redraws the body
+                assert shown["svg"]["body-z"] != last["svg"]["body-z"] or \
+                    shown["svg"]["body-x"] != last["svg"]["body-x"], (fig, label)
             last = shown
 
     # The camera orbits from the keyboard, and the figure stays CPython's.

@@ -2,8 +2,7 @@
 reads follows θ and β as they are typed and stepped with the slider keys."""
 import pytest
 
-from tests.gimbal_pages import assert_matches, fill, press, static_snapshot
-from tests.pages import ARTICLE
+from tests.pages import ARTICLE, assert_matches, fill, prerendered, press
 
 pytestmark = pytest.mark.page
 NAME = "fourth-gimbal"
@@ -12,19 +11,19 @@ START = {"alpha": 30.0, "theta": 90.0, "beta": 20.0, "gamma": 40.0}
 
 @pytest.mark.parametrize("lang", ("zh", "en"))
 def test_fourth_gimbal_follows_its_controls_and_equals_cpython(browser, site, lang):
-    before = static_snapshot(browser, site.url + ARTICLE[lang], NAME)
+    before = prerendered(browser, site.url + ARTICLE[lang], NAME)
     page = site.open(ARTICLE[lang])
     widget = page.locator(f'[data-widget="{NAME}"]').first
     params = dict(START)
     live = assert_matches(widget, NAME, params, "live start")
     assert live == before, "prerendered state differs from the live one"
-    text = lambda got: dict(got["text"])
+    text = lambda got: {k: v[0] for k, v in got["text"].items()}
     assert (text(live)["rank3"], text(live)["rank"]) == ("2", "3")  # the fourth ring gives it back
 
     fill(page, widget, "beta", "90")
     params["beta"] = 90.0
     double = assert_matches(widget, NAME, params, "beta 90: locked again")
-    assert text(double)["rank"] == "2" and "gl-locked" in double["svg"]["ring4-axis"]["class"]
+    assert text(double)["rank"] == "2" and "gl-locked" in double["svg"]["ring4-axis"][0]["class"]
     assert double["svg"]["ring4-pin"] != live["svg"]["ring4-pin"]
 
     press(page, widget, "beta", "ArrowLeft", 2)

@@ -3,7 +3,7 @@ import re
 
 import pytest
 
-from tests.pages import ARTICLE, expected_matrices, matrices, settle, snapshot
+from tests.pages import ARTICLE, expected_matrices, matrices, read, settle
 
 pytestmark = pytest.mark.page
 LANGS = ("zh", "en")
@@ -102,10 +102,10 @@ def test_prerendered_state_equals_the_live_state(browser, site, lang):
     static_page.goto(site.url + ARTICLE[lang])
     prerendered = static_page.locator('[data-widget="frame-explorer"]').first
     assert prerendered.get_attribute("data-state") == "static"
-    before = snapshot(prerendered)
+    before = read(prerendered)
     static.close()
     page = site.open(ARTICLE[lang])
-    assert snapshot(page.locator('[data-widget="frame-explorer"]').first) == before
+    assert read(page.locator('[data-widget="frame-explorer"]').first) == before
     assert before["matrices"] == expected_matrices(START)
 
 
@@ -174,7 +174,7 @@ def test_bad_input_shows_its_message_and_keeps_the_last_valid_state(explorer, co
 def test_dragging_the_figure_orbits_the_camera_and_reset_restores_it(explorer):
     page, widget = explorer
     svg = widget.locator('svg[data-role="orbit"]')
-    home = snapshot(widget)["svg"]
+    home = read(widget)["svg"]
     svg.scroll_into_view_if_needed()
     box = svg.bounding_box()
     page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
@@ -182,9 +182,9 @@ def test_dragging_the_figure_orbits_the_camera_and_reset_restores_it(explorer):
     page.mouse.move(box["x"] + box["width"] / 2 + 60, box["y"] + box["height"] / 2 + 20, steps=5)
     page.mouse.up()
     settle(page)
-    moved = snapshot(widget)
+    moved = read(widget)
     assert moved["svg"]["world-y"] != home["world-y"] and moved["svg"]["world-z"] != home["world-z"]
     assert moved["matrices"] == expected_matrices(START)  # the camera never changes the math
     widget.locator('[data-role="reset-camera"]').click()
     settle(page)
-    assert snapshot(widget)["svg"] == home
+    assert read(widget)["svg"] == home

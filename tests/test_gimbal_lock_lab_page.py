@@ -2,8 +2,7 @@
 its controls (typed angles, slider keys, the nudge buttons) it keeps equal to CPython."""
 import pytest
 
-from tests.gimbal_pages import assert_matches, fill, inputs, nudge, press, shown, static_snapshot
-from tests.pages import ARTICLE, settle
+from tests.pages import ARTICLE, assert_matches, fill, nudge, prerendered, press, read, settle
 
 pytestmark = pytest.mark.page
 NAME = "gimbal-lock-lab"
@@ -14,7 +13,7 @@ TOGETHER = '{"alpha": 10, "beta": 10}'
 
 @pytest.mark.parametrize("lang", ("zh", "en"))
 def test_lab_follows_its_controls_and_equals_cpython(browser, site, lang):
-    before = static_snapshot(browser, site.url + ARTICLE[lang], NAME)
+    before = prerendered(browser, site.url + ARTICLE[lang], NAME)
     page = site.open(ARTICLE[lang])
     widget = page.locator(f'[data-widget="{NAME}"]').first
     params = dict(START)
@@ -25,10 +24,10 @@ def test_lab_follows_its_controls_and_equals_cpython(browser, site, lang):
     nudge(page, widget, AGAINST)
     params.update(alpha=40.0, beta=10.0)
     after = assert_matches(widget, NAME, params, "nudged at the lock")
-    assert inputs(after)["alpha"] == "40" and inputs(after)["beta"] == "10"
+    assert after["inputs"]["alpha"] == "40" and after["inputs"]["beta"] == "10"
     assert after["matrices"]["E"] == live["matrices"]["E"]
-    assert after["svg"]["ring1-pin"]["cx"] != live["svg"]["ring1-pin"]["cx"]  # the outer ring turned
-    assert dict(after["text"])["rank"] == "2" and dict(after["text"])["maxdiff"] == "0.0000"
+    assert after["svg"]["ring1-pin"][0]["cx"] != live["svg"]["ring1-pin"][0]["cx"]  # the outer ring turned
+    assert after["text"]["rank"][0] == "2" and after["text"]["maxdiff"][0] == "0.0000"
 
     # Off the lock the same button changes E.
     fill(page, widget, "theta", "60")
@@ -38,18 +37,18 @@ def test_lab_follows_its_controls_and_equals_cpython(browser, site, lang):
     params.update(alpha=30.0, beta=20.0)
     moved = assert_matches(widget, NAME, params, "nudged at 60")
     assert moved["matrices"]["E"] != off["matrices"]["E"]
-    assert dict(moved["text"])["maxdiff"] != "0.0000"
+    assert moved["text"]["maxdiff"][0] != "0.0000"
 
     # Near the lock, then into the snap with the slider's arrow keys.
     fill(page, widget, "theta", "88")
     params["theta"] = 88.0
     near = assert_matches(widget, NAME, params, "theta 88")
-    assert dict(near["text"])["theta-used"] == "88°" and dict(near["text"])["rank"] == "3"
+    assert near["text"]["theta-used"][0] == "88°" and near["text"]["rank"][0] == "3"
     press(page, widget, "theta", "ArrowRight")
     params["theta"] = 89.0
     snapped = assert_matches(widget, NAME, params, "theta 89, snapped")
-    assert dict(snapped["text"])["theta-used"] == "90°" and dict(snapped["text"])["zpoints"] == "1"
-    assert "gl-locked" in snapped["svg"]["ring3-front"]["class"]
+    assert snapped["text"]["theta-used"][0] == "90°" and snapped["text"]["zpoints"][0] == "1"
+    assert "gl-locked" in snapped["svg"]["ring3-front"][0]["class"]
 
     # At -90° it is α − β that counts: turning them together leaves E as it was.
     fill(page, widget, "theta", "-90")
@@ -60,7 +59,7 @@ def test_lab_follows_its_controls_and_equals_cpython(browser, site, lang):
     together = assert_matches(widget, NAME, params, "together at -90")
     assert together["matrices"]["E"] == minus["matrices"]["E"]
     assert together["svg"]["trace-x-tip"] == minus["svg"]["trace-x-tip"]
-    assert shown(widget)["matrices"]["collapsed"] == minus["matrices"]["collapsed"]
+    assert read(widget)["matrices"]["collapsed"] == minus["matrices"]["collapsed"]
 
     # Both figures share one camera: an arrow key on either orbits both; reset brings it home.
     widget.locator('svg[data-role="orbit"]').nth(1).press("ArrowLeft")
@@ -72,4 +71,4 @@ def test_lab_follows_its_controls_and_equals_cpython(browser, site, lang):
     assert orbited["matrices"] == together["matrices"]
     widget.locator('[data-role="reset-camera"]').click()
     settle(page)
-    assert shown(widget) == together
+    assert read(widget) == together

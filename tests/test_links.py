@@ -1,7 +1,6 @@
 """Every internal link and anchor of the built site resolves, in both languages."""
 import re
 from html import unescape
-from pathlib import PurePosixPath
 from urllib.parse import urldefrag, urlsplit
 
 import pytest

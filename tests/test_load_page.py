@@ -3,8 +3,7 @@ afterwards is exactly what CPython computes for the final state, and memory stay
 no PyProxy is left alive in the worker, and the page's heap does not grow."""
 import pytest
 
-from tests.live_widgets import assert_shows, read
-from tests.pages import settle
+from tests.pages import assert_shows, read, settle
 
 pytestmark = pytest.mark.page
 INPUTS = 1000

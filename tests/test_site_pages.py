@@ -1,6 +1,4 @@
 """The built site in Chromium: math, language switcher, search, and a boot that fails."""
-import re
-
 import pytest
 
 from tests.conftest import wait_state

@@ -63,11 +63,16 @@ def settle(page):
         "() => [...document.querySelectorAll('[data-widget]')].every(w => w.getAttribute('aria-busy') !== 'true')")
 
 
-def rendered_text(page, selector: str) -> str:
-    """The text a reader sees in `selector` once every block has been scrolled past: the
-    article skips rendering off-screen blocks (content-visibility), and innerText only holds
-    rendered text."""
+def show_every_block(page):
+    """Render the whole article at once, as a reader scrolling through it would see each part:
+    off-screen blocks are otherwise skipped (content-visibility), so innerText, layout and a
+    full-page screenshot would leave them out."""
     page.add_style_tag(content=".md-content__inner > * { content-visibility: visible !important; }")
+
+
+def rendered_text(page, selector: str) -> str:
+    """The text a reader sees in `selector`, every block included."""
+    show_every_block(page)
     return page.locator(selector).inner_text()
 
 

@@ -12,9 +12,7 @@ VENDORED = ["pyodide.js", "pyodide.asm.wasm", "python_stdlib.zip", "pyodide-lock
 # What a failed download makes the browser and Pyodide print: expected in these tests only.
 EXPECTED_NOISE = [r"status of 404", r"HTTP 404", r"(?i)failed to (load|fetch)", r"(?i)numpy",
                   r"(?i)pyodide", r"(?i)integrity", r"(?i)wasm", r"(?i)networkerror", r"(?i)importscripts",
-                  r"worker\.js net::ERR_FAILED",
-                  # Pyodide's lockfile promise, parsing the 404's body, rejects before it is awaited.
-                  r"is not valid JSON"]
+                  r"worker\.js net::ERR_FAILED"]
 
 
 def error_shown(page, lang, reason):

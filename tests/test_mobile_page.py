@@ -2,7 +2,7 @@
 import pytest
 
 from tests.conftest import ROOT
-from tests.pages import ARTICLE
+from tests.pages import ARTICLE, show_every_block
 
 pytestmark = pytest.mark.page
 WIDTH = 375
@@ -16,6 +16,7 @@ def browser_context_args(browser_context_args):
 @pytest.mark.parametrize("lang", ARTICLE)
 def test_every_widget_fits_a_375px_screen(site, page, lang):
     site.open(ARTICLE[lang])
+    show_every_block(page)  # an overflowing block would otherwise be clipped, not measured
     assert page.evaluate("() => document.documentElement.scrollWidth") <= WIDTH
     widgets = page.locator("[data-widget]")
     for i in range(widgets.count()):

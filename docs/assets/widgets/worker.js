@@ -10,17 +10,23 @@ let api = null;
 // naming the file.
 const realFetch = self.fetch.bind(self);
 const fileName = (url) => String(url).split("/").pop();
+// A boot that failed is over: the worker stops at once, so that Pyodide, carrying on with a
+// missing file, cannot throw stray errors afterwards. The page starts a new worker to retry.
+function bootFailed(detail) {
+  postMessage({ type: "boot-error", detail });
+  self.close();
+}
 self.fetch = async (input, init) => {
   let response;
   try {
     response = await realFetch(input, init);
   } catch (err) {
     const why = init && init.integrity ? "integrity check or download failed" : "download failed";
-    if (!pyodide) postMessage({ type: "boot-error", detail: `${fileName(input.url || input)}: ${why}` });
+    if (!pyodide) bootFailed(`${fileName(input.url || input)}: ${why}`);
     throw err;
   }
   if (!response.ok && !pyodide) {
-    postMessage({ type: "boot-error", detail: `HTTP ${response.status} for ${fileName(response.url || input)}` });
+    bootFailed(`HTTP ${response.status} for ${fileName(response.url || input)}`);
   }
   return response;
 };
@@ -50,17 +56,18 @@ async function accelerator(indexURL, name) {
 }
 
 // Restore Python from the build's memory snapshot (several times faster than initialising
-// it); Pyodide hangs on a damaged snapshot, hence the hash check. The snapshot is handed over
-// as a promise, so that Pyodide fetches its own files while the snapshot downloads; if the
-// snapshot turns out unusable, or the boot from it fails (a missing lockfile can leave a
-// rejection unhandled there), Python boots once more the ordinary way, which reports errors.
+// it); Pyodide hangs on a damaged snapshot, hence the hash check. If the boot from it fails
+// (a missing lockfile, say), Python boots once more the ordinary way, which reports the error.
 async function loadPython(indexURL) {
-  const snapshot = accelerator(indexURL, "snapshot.bin").then((bytes) => bytes || Promise.reject(new Error("no snapshot")));
-  try {
-    return await loadPyodide({ indexURL, packages: PACKAGES, _loadSnapshot: snapshot });
-  } catch {
-    return loadPyodide({ indexURL, packages: PACKAGES });
+  const snapshot = await accelerator(indexURL, "snapshot.bin");
+  if (snapshot) {
+    try {
+      return await loadPyodide({ indexURL, packages: PACKAGES, _loadSnapshot: snapshot });
+    } catch {
+      // fall through to the ordinary boot
+    }
   }
+  return loadPyodide({ indexURL, packages: PACKAGES });
 }
 
 async function boot({ indexURL, widgetsURL }) {
@@ -80,7 +87,7 @@ async function boot({ indexURL, widgetsURL }) {
     postMessage({ type: "ready" });
   } catch (err) {
     const detail = String((err && err.message) || err).trim().split("\n").pop();
-    postMessage({ type: "boot-error", detail: detail.slice(0, 200) });
+    bootFailed(detail.slice(0, 200));
   }
 }
 

@@ -29,7 +29,10 @@ DRAG_HZ, DRAG_SECONDS, SINGLE_INPUTS = 60, 2, 30
 
 # Installed before any page script: when each widget turned ready, and every long task.
 PROBE = """
-window.__bench = { ready: [], longtasks: [], fcp: null };
+window.__bench = { ready: [], longtasks: [], fcp: null, shift: 0 };
+new PerformanceObserver((list) => {
+  for (const e of list.getEntries()) if (!e.hadRecentInput) __bench.shift += e.value;
+}).observe({ type: "layout-shift", buffered: true });
 new PerformanceObserver((list) => {
   for (const e of list.getEntries()) if (e.name === "first-contentful-paint") __bench.fcp = e.startTime;
 }).observe({ type: "paint", buffered: true });
@@ -140,7 +143,8 @@ def load(browser, url, warm):
     tasks = [d for start, d in b["longtasks"] if start <= ready[-1]]
     numbers = b["fcp"] if b["prerendered"] else ready[0]
     out = {"paint": numbers, "first": ready[0], "all": ready[-1],
-           "longest": max(tasks, default=0.0), "tbt": sum(max(0.0, d - 50) for d in tasks)}
+           "longest": max(tasks, default=0.0), "tbt": sum(max(0.0, d - 50) for d in tasks),
+           "shift": b["shift"]}
     return out, page, context
 
 
@@ -197,6 +201,7 @@ def main():
                     if not warm:
                         add("boot longest task", who, times["longest"])
                         add("boot total blocking", who, times["tbt"])
+                        add("boot layout shift", who, times["shift"])
                         raw, gz = transferred()
                         add("bytes raw (widget page)", who, raw)
                         add("bytes gzip (widget page)", who, gz)
@@ -222,6 +227,7 @@ LABELS = {
     "cold all": "cold: all widgets ready (ms)", "warm paint": "warm: first paint of the numbers (ms)",
     "warm first": "warm: first widget ready (ms)", "warm all": "warm: all widgets ready (ms)",
     "boot longest task": "boot: longest main-thread task (ms)", "boot total blocking": "boot: total blocking time (ms)",
+    "boot layout shift": "boot: cumulative layout shift, until all ready",
     "input_dom_p50": "input -> DOM update, p50 (ms)", "input_dom_p95": "input -> DOM update, p95 (ms)",
     "input_paint_p50": "input -> next frame, p50 (ms)", "input_paint_p95": "input -> next frame, p95 (ms)",
     "drag_p50": "drag 60/s: input -> DOM update, p50 (ms)", "drag_p95": "drag 60/s: input -> DOM update, p95 (ms)",
@@ -240,9 +246,10 @@ def report(rows, runs, builds):
         site = rows.get((key, "site"))
         naive = rows.get((key, "naive"))
         med = statistics.median(site)
+        places = 4 if key == "boot layout shift" else 1  # a layout-shift score is a fraction
         ratio = f"{med / statistics.median(naive):.2f}" if naive and statistics.median(naive) else "-"
-        nmed = f"{statistics.median(naive):.1f}" if naive else "-"
-        print(f"{label:52} {med:12.1f} {min(site):10.1f} {max(site):10.1f} {nmed:>13} {ratio:>7}")
+        nmed = f"{statistics.median(naive):.{places}f}" if naive else "-"
+        print(f"{label:52} {med:12.{places}f} {min(site):10.{places}f} {max(site):10.{places}f} {nmed:>13} {ratio:>7}")
     print(f"{'build time, mkdocs build --strict (s), N=' + str(len(builds)):52} {statistics.median(builds):12.2f}"
           f" {min(builds):10.2f} {max(builds):10.2f} {'-':>13} {'-':>7}")
 

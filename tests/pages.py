@@ -136,6 +136,38 @@ def prerendered(browser, url: str, name: str) -> dict:
         static.close()
 
 
+def open_live(browser, site, lang: str, name: str, params: dict):
+    """Open the article in `lang` and check the widget's first live state: CPython's for
+    `params`, and the same as the prerendered one. Returns (page, widget, that state)."""
+    before = prerendered(browser, site.url + ARTICLE[lang], name)
+    page = site.open(ARTICLE[lang])
+    widget = page.locator(f'[data-widget="{name}"]').first
+    live = assert_matches(widget, name, params, "live start")
+    assert live == before, "prerendered state differs from the live one"
+    return page, widget, live
+
+
+# The parameters a widget's controls hold now: what the runtime sends to Python.
+PARAMS = """root => {
+  const params = {};
+  for (const s of root.querySelectorAll('select[name]')) params[s.name] = s.value;
+  for (const r of root.querySelectorAll('input[type="range"]')) {
+    const number = root.querySelector(`input[type="number"][name="${r.name}"]`);
+    params[r.name] = Number((number || r).value);
+  }
+  if (root.querySelector('[data-role="orbit"]')) {
+    params.az = Number(root.dataset.az);
+    params.el = Number(root.dataset.el);
+  }
+  if (root.dataset.animate) params[root.dataset.animate] = 1;
+  return params;
+}"""
+
+
+def params_of(widget) -> dict:
+    return widget.evaluate(PARAMS)
+
+
 def fill(page, widget, name: str, value: str):
     widget.locator(f'input[type="number"][name="{name}"]').fill(value)
     settle(page)

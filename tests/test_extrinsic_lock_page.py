@@ -2,7 +2,7 @@
 its controls the lock highlight comes and goes with a2."""
 import pytest
 
-from tests.pages import ARTICLE, assert_matches, fill, prerendered, press
+from tests.pages import assert_matches, fill, open_live, press
 
 pytestmark = pytest.mark.page
 NAME = "extrinsic-lock"
@@ -11,12 +11,8 @@ START = {"a1": 20.0, "a2": 90.0, "a3": 30.0}
 
 @pytest.mark.parametrize("lang", ("zh", "en"))
 def test_extrinsic_lock_follows_its_controls_and_equals_cpython(browser, site, lang):
-    before = prerendered(browser, site.url + ARTICLE[lang], NAME)
-    page = site.open(ARTICLE[lang])
-    widget = page.locator(f'[data-widget="{NAME}"]').first
     params = dict(START)
-    live = assert_matches(widget, NAME, params, "live start")
-    assert live == before, "prerendered state differs from the live one"
+    page, widget, live = open_live(browser, site, lang, NAME, params)
     assert "gl-locked" in live["svg"]["lock-line"][0]["class"]
     lock_line = widget.locator('[data-svg="lock-line"]')
     assert lock_line.is_visible()

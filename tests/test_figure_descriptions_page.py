@@ -5,21 +5,10 @@ import re
 import pytest
 from playwright.sync_api import expect
 
-from tests.pages import ARTICLE, messages, settle
+from tests.pages import ARTICLE, messages, params_of, settle
 from widgets import api
 
 pytestmark = pytest.mark.page
-
-# The parameters a widget's controls hold now: what the runtime sends to Python.
-PARAMS = """root => {
-  const params = {};
-  for (const s of root.querySelectorAll('select[name]')) params[s.name] = s.value;
-  for (const r of root.querySelectorAll('input[type="range"]')) params[r.name] = Number(r.value);
-  if (root.querySelector('[data-role="orbit"]')) Object.assign(params, { az: Number(root.dataset.az), el: Number(root.dataset.el) });
-  if (root.dataset.animate) params[root.dataset.animate] = 1;
-  return params;
-}"""
-
 
 def described(name: str, params: dict, lang: str, extra_say: str = "") -> str:
     data, t = api.call(name, params), messages(name, lang)
@@ -33,10 +22,10 @@ def test_the_frame_explorer_figure_is_described_live(site, page, lang):
     site.open(ARTICLE[lang])
     widget = page.locator('[data-widget="frame-explorer"]').first
     figure = widget.locator("svg.gl-figure")
-    expect(figure).to_have_accessible_description(described("frame-explorer", widget.evaluate(PARAMS), lang))
+    expect(figure).to_have_accessible_description(described("frame-explorer", params_of(widget), lang))
     widget.locator('input[type="range"][name="a2"]').press("End")
     settle(page)
-    params = widget.evaluate(PARAMS)
+    params = params_of(widget)
     assert params["a2"] == 180
     expect(figure).to_have_accessible_description(described("frame-explorer", params, lang))
 
@@ -52,5 +41,5 @@ def test_a_lock_figure_says_when_it_has_locked(site, page, lang):
     widget.locator('input[name="step"]').press("Home")  # back to the unrotated body: no lock yet
     settle(page)
     expect(figure).to_have_accessible_description(
-        described("figure-stepper", widget.evaluate(PARAMS), lang, extra_say="lock"))
+        described("figure-stepper", params_of(widget), lang, extra_say="lock"))
     expect(figure).to_have_accessible_description(re.compile(re.escape(t["lock-none"]) + "$"))

@@ -2,7 +2,7 @@
 reads follows θ and β as they are typed and stepped with the slider keys."""
 import pytest
 
-from tests.pages import ARTICLE, assert_matches, fill, prerendered, press
+from tests.pages import assert_matches, fill, open_live, press
 
 pytestmark = pytest.mark.page
 NAME = "fourth-gimbal"
@@ -11,12 +11,8 @@ START = {"alpha": 30.0, "theta": 90.0, "beta": 20.0, "gamma": 40.0}
 
 @pytest.mark.parametrize("lang", ("zh", "en"))
 def test_fourth_gimbal_follows_its_controls_and_equals_cpython(browser, site, lang):
-    before = prerendered(browser, site.url + ARTICLE[lang], NAME)
-    page = site.open(ARTICLE[lang])
-    widget = page.locator(f'[data-widget="{NAME}"]').first
     params = dict(START)
-    live = assert_matches(widget, NAME, params, "live start")
-    assert live == before, "prerendered state differs from the live one"
+    page, widget, live = open_live(browser, site, lang, NAME, params)
     text = lambda got: {k: v[0] for k, v in got["text"].items()}
     assert (text(live)["rank3"], text(live)["rank"]) == ("2", "3")  # the fourth ring gives it back
 

@@ -2,7 +2,7 @@
 its controls (typed angles, slider keys, the nudge buttons) it keeps equal to CPython."""
 import pytest
 
-from tests.pages import ARTICLE, assert_matches, fill, nudge, prerendered, press, read, settle
+from tests.pages import assert_matches, fill, nudge, open_live, press, read, settle
 
 pytestmark = pytest.mark.page
 NAME = "gimbal-lock-lab"
@@ -13,12 +13,8 @@ TOGETHER = '{"alpha": 10, "beta": 10}'
 
 @pytest.mark.parametrize("lang", ("zh", "en"))
 def test_lab_follows_its_controls_and_equals_cpython(browser, site, lang):
-    before = prerendered(browser, site.url + ARTICLE[lang], NAME)
-    page = site.open(ARTICLE[lang])
-    widget = page.locator(f'[data-widget="{NAME}"]').first
     params = dict(START)
-    live = assert_matches(widget, NAME, params, "live start")
-    assert live == before, "prerendered state differs from the live one"
+    page, widget, live = open_live(browser, site, lang, NAME, params)
 
     # At the lock, turning α and β against each other moves the rings but not E.
     nudge(page, widget, AGAINST)

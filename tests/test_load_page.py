@@ -3,13 +3,12 @@ afterwards is exactly what CPython computes for the final state, and memory stay
 no PyProxy is left alive in the worker, and the page's heap does not grow."""
 import pytest
 
-from tests.pages import assert_shows, read, settle
+from tests.pages import assert_shows, params_of, read, settle
 
 pytestmark = pytest.mark.page
 INPUTS = 1000
 
-# Fire INPUTS input events at the widget's first slider, as fast as the page can, and return
-# the parameters the controls now hold (what the runtime sends to Python).
+# Fire INPUTS input events at the widget's first slider, as fast as the page can.
 HAMMER = """([index, n]) => {
   const root = document.querySelectorAll('[data-widget]')[index];
   const range = root.querySelector('input[type="range"]');  // none in a static figure
@@ -18,18 +17,6 @@ HAMMER = """([index, n]) => {
     range.value = String(lo + ((i * 7 * step) % (hi - lo + step)));
     range.dispatchEvent(new Event('input', { bubbles: true }));
   }
-  const params = {};
-  for (const s of root.querySelectorAll('select[name]')) params[s.name] = s.value;
-  for (const r of root.querySelectorAll('input[type="range"]')) {
-    const number = root.querySelector(`input[type="number"][name="${r.name}"]`);
-    params[r.name] = Number((number || r).value);
-  }
-  if (root.querySelector('[data-role="orbit"]')) {
-    params.az = Number(root.dataset.az);
-    params.el = Number(root.dataset.el);
-  }
-  if (root.dataset.animate) params[root.dataset.animate] = 1;
-  return [root.dataset.widget, params];
 }"""
 
 
@@ -44,9 +31,11 @@ def test_a_thousand_rapid_inputs_on_every_widget_end_in_the_cpython_state(site, 
     # Pyodide's own bookkeeping: every PyProxy made from now on, until it is destroyed.
     worker.evaluate("() => pyodide._module.enable_pyproxy_allocation_tracing()")
     for index in range(count):
-        name, params = page.evaluate(HAMMER, [index, INPUTS])
+        widget = widgets.nth(index)
+        page.evaluate(HAMMER, [index, INPUTS])
         settle(page)
-        assert_shows(read(widgets.nth(index)), name, params, "en", f"{name} #{index}")
+        name = widget.get_attribute("data-widget")
+        assert_shows(read(widget), name, params_of(widget), "en", f"{name} #{index}")
     assert worker.evaluate("() => pyodide._module.pyproxy_alloc_map.size") == 0, "PyProxies left alive"
     growth = page.evaluate("() => performance.memory.usedJSHeapSize") - heap_before
     assert growth < 50 * 2**20, f"page heap grew by {growth / 2**20:.1f} MiB"

@@ -44,12 +44,14 @@ async function sha256(bytes) {
 
 // The optional boot accelerators of scripts/make_boot_assets.mjs: a file's bytes if its sha256
 // is the one the build recorded in boot.json, otherwise null (and Python boots without it).
+let bootHashes = null; // boot.json, fetched once for all accelerators
 async function accelerator(indexURL, name) {
+  bootHashes ||= realFetch(`${indexURL}boot.json`).then((r) => (r.ok ? r.json() : {})).catch(() => ({}));
   try {
-    const [file, meta] = await Promise.all([realFetch(indexURL + name), realFetch(`${indexURL}boot.json`)]);
-    if (!file.ok || !meta.ok) return null;
+    const [file, hashes] = await Promise.all([realFetch(indexURL + name), bootHashes]);
+    if (!file.ok) return null;
     const bytes = new Uint8Array(await file.arrayBuffer());
-    return (await meta.json())[name] === (await sha256(bytes)) ? bytes : null;
+    return hashes[name] === (await sha256(bytes)) ? bytes : null;
   } catch {
     return null;
   }

@@ -2,6 +2,8 @@
 the widgets package as a zip, and the licences that travel with them.
 
 A missing file or a numpy wheel whose sha256 differs from Pyodide's lockfile fails the build.
+The site serves the trimmed wheel that scripts/make_boot_assets.mjs derives from the checked
+one, under a lockfile of its own that names it with its sha256, for Pyodide to check.
 """
 import hashlib
 import json
@@ -14,7 +16,7 @@ from mkdocs.exceptions import PluginError
 ROOT = Path(__file__).resolve().parent.parent
 PYODIDE = ROOT / "vendor" / "pyodide"
 KATEX = ROOT / "node_modules" / "katex"
-CORE = ("pyodide.js", "pyodide.asm.js", "pyodide.asm.wasm", "python_stdlib.zip", "pyodide-lock.json")
+CORE = ("pyodide.js", "pyodide.asm.js", "pyodide.asm.wasm", "python_stdlib.zip")
 # Made by scripts/make_boot_assets.mjs; the worker uses each only if its hash is in boot.json.
 ACCELERATORS = ("snapshot.bin", "numpy-pyc.zip")
 WHEELS = ("numpy",)
@@ -29,18 +31,32 @@ def require(path: Path) -> Path:
     return path
 
 
-def checked_wheels() -> list:
+def sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def site_wheel_name(upstream: str) -> str:
+    """numpy-2.0.2-cp312-… → numpy-2.0.2-0site-cp312-… (a wheel build tag: same version)."""
+    name, version, rest = upstream.split("-", 2)
+    return f"{name}-{version}-0site-{rest}"
+
+
+def site_lockfile(dest: Path) -> dict:
+    """Check each upstream wheel against Pyodide's lockfile, then copy its trimmed version
+    to `dest`; returns the lockfile that lists only those, with their own sha256."""
     lock = json.loads(require(PYODIDE / "pyodide-lock.json").read_text(encoding="utf-8"))
-    wheels = []
+    packages = {}
     for pkg in WHEELS:
         entry = lock["packages"][pkg]
         wheel = require(PYODIDE / entry["file_name"])
-        got = hashlib.sha256(wheel.read_bytes()).hexdigest()
+        got = sha256(wheel)
         if got != entry["sha256"]:
             raise PluginError(f"{wheel.name}: sha256 {got} does not match "
                               f"pyodide-lock.json's {entry['sha256']}")
-        wheels.append(wheel)
-    return wheels
+        trimmed = require(PYODIDE / site_wheel_name(wheel.name))
+        shutil.copy2(trimmed, dest / trimmed.name)
+        packages[pkg] = {**entry, "file_name": trimmed.name, "sha256": sha256(trimmed)}
+    return {"info": lock["info"], "packages": packages}
 
 
 def write_widgets_zip(dest: Path):
@@ -67,9 +83,8 @@ def on_post_build(config):
     pyodide.mkdir(parents=True, exist_ok=True)
     for name in CORE + ACCELERATORS:
         shutil.copy2(require(PYODIDE / name), pyodide / name)
-    for wheel in checked_wheels():
-        shutil.copy2(wheel, pyodide / wheel.name)
-    digests = {name: hashlib.sha256((pyodide / name).read_bytes()).hexdigest() for name in ACCELERATORS}
+    (pyodide / "pyodide-lock.json").write_text(json.dumps(site_lockfile(pyodide)), encoding="utf-8")
+    digests = {name: sha256(pyodide / name) for name in ACCELERATORS}
     (pyodide / "boot.json").write_text(json.dumps(digests), encoding="utf-8")
     shutil.copy2(ROOT / "licenses" / "pyodide-MPL-2.0.txt", pyodide / "LICENSE.txt")
     katex = assets / "katex"

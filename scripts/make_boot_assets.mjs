@@ -3,14 +3,19 @@
 //   that numpy and the package loader import already imported (numpy itself is a dynamic
 //   library and cannot be in a snapshot; the worker loads it after the restore);
 // - numpy-pyc.zip: numpy's modules compiled to bytecode (its wheel ships only sources, and
-//   compiling them was most of `import numpy` in the browser), unpacked beside the sources.
+//   compiling them was most of `import numpy` in the browser), unpacked beside the sources;
+// - numpy-*-0site-*.whl: the upstream wheel without what the site never loads (extension
+//   modules that neither numpy nor the widgets import, type stubs, C headers, tests), since
+//   Pyodide unpacks and instantiates every file of a wheel. hooks/vendor_assets.py puts its
+//   sha256 in the site's lockfile, so Pyodide's integrity check covers it.
 // Usage: node scripts/make_boot_assets.mjs <vendor/pyodide dir>
 import { loadPyodide } from "pyodide";
-import { writeFileSync } from "fs";
+import { readdirSync, readFileSync, writeFileSync } from "fs";
 import { resolve } from "path";
 
 const dir = resolve(process.argv[2]);
 const indexURL = `${dir}/`;
+const widgetsDir = resolve(import.meta.dirname, "..", "widgets");
 const quiet = { messageCallback: () => {}, errorCallback: (m) => { throw new Error(m); } };
 const modules = (py) => new Set(py.pyimport("sys").modules.keys().toJs());
 
@@ -20,6 +25,47 @@ const before = modules(probe);
 await probe.loadPackage("numpy", quiet);
 probe.pyimport("numpy");
 const needed = [...modules(probe)].filter((m) => !before.has(m) && m.split(".")[0] !== "numpy").sort();
+
+// Which of numpy's extension modules do numpy and every widget's first call load?
+probe.FS.mkdirTree("/tmp/probe/widgets");
+for (const name of readdirSync(widgetsDir).filter((n) => n.endsWith(".py"))) {
+  probe.FS.writeFile(`/tmp/probe/widgets/${name}`, readFileSync(`${widgetsDir}/${name}`));
+}
+const lock = JSON.parse(readFileSync(`${dir}/pyodide-lock.json`, "utf8"));
+const upstream = lock.packages.numpy.file_name;
+const site = upstream.replace(/^(numpy-[^-]+)-/, "$1-0site-");
+probe.FS.writeFile(`/tmp/${upstream}`, readFileSync(`${dir}/${upstream}`));
+const kept = probe.runPython(`
+import base64, hashlib, io, os, sys, sysconfig, zipfile
+sys.path.insert(0, "/tmp/probe")
+import widgets.api
+for name in widgets.api.WIDGETS:
+    widgets.api.call(name, {})
+site = sysconfig.get_paths()["purelib"]
+loaded = {os.path.relpath(m.__file__, site) for m in list(sys.modules.values())
+          if (getattr(m, "__file__", None) or "").endswith(".so")}
+NOT_RUN = (".pyi", ".h", ".c", ".a", ".pxd", ".pyx", ".ini", ".pc", ".template", ".cfg")
+
+def kept(name):
+    if ".dist-info/" in name:
+        return not name.endswith("RECORD")
+    return not ("/tests/" in name or name.endswith(NOT_RUN) or (name.endswith(".so") and name not in loaded))
+
+out, record = io.BytesIO(), []
+with zipfile.ZipFile("/tmp/${upstream}") as src, zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as dst:
+    for info in src.infolist():
+        if kept(info.filename):
+            data = src.read(info)
+            dst.writestr(info, data)
+            digest = base64.urlsafe_b64encode(hashlib.sha256(data).digest()).rstrip(b"=").decode()
+            record.append(f"{info.filename},sha256={digest},{len(data)}")
+    dist_info = next(n for n in src.namelist() if n.endswith(".dist-info/RECORD"))
+    record.append(f"{dist_info},,")
+    dst.writestr(zipfile.ZipInfo(dist_info, (2024, 1, 1, 0, 0, 0)), "\\n".join(record) + "\\n")
+open("/tmp/site.whl", "wb").write(out.getvalue())
+sorted(loaded)
+`).toJs();
+writeFileSync(`${dir}/${site}`, probe.FS.readFile("/tmp/site.whl"));
 
 // numpy's modules that `import numpy` loads, as unchecked-hash .pyc files: Python uses them
 // without comparing the source's timestamp, which unpacking the wheel resets. Paths are
@@ -51,4 +97,5 @@ for (const name of needed) {
   }
 }
 writeFileSync(`${dir}/snapshot.bin`, py.makeMemorySnapshot());
-console.log(`make_boot_assets: ${needed.length} modules preimported in snapshot.bin; numpy-pyc.zip ${pyc.length} bytes`);
+console.log(`make_boot_assets: ${needed.length} modules preimported in snapshot.bin; numpy-pyc.zip ${pyc.length} bytes; `
+  + `${site} keeps ${kept.length} of numpy's extension modules`);

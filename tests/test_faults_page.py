@@ -8,7 +8,7 @@ from tests.pages import ARTICLE, expected_matrices, matrices, settle
 pytestmark = pytest.mark.page
 START = {"order": "xyz", "frame": "intrinsic", "a1": 30.0, "a2": 90.0, "a3": 20.0}
 VENDORED = ["pyodide.js", "pyodide.asm.wasm", "python_stdlib.zip", "pyodide-lock.json",
-            "numpy-2.0.2-cp312-cp312-pyodide_2024_0_wasm32.whl", "widgets.zip", "worker.js"]
+            "numpy-2.0.2-0site-cp312-cp312-pyodide_2024_0_wasm32.whl", "widgets.zip", "worker.js"]
 # What a failed download makes the browser and Pyodide print: expected in these tests only.
 EXPECTED_NOISE = [r"status of 404", r"HTTP 404", r"(?i)failed to (load|fetch)", r"(?i)numpy",
                   r"(?i)pyodide", r"(?i)integrity", r"(?i)wasm", r"(?i)networkerror", r"(?i)importscripts",

@@ -72,33 +72,71 @@ def test_malformed_shortcode_fails_instead_of_vanishing():
 
 @pytest.fixture
 def vendor_copy(tmp_path, monkeypatch):
+    vendor = tmp_path / "vendor"
+    vendor.mkdir()
     for f in vendor_assets.PYODIDE.iterdir():
         if f.suffix in (".json", ".whl"):
-            shutil.copy2(f, tmp_path / f.name)
-    monkeypatch.setattr(vendor_assets, "PYODIDE", tmp_path)
-    return tmp_path
+            shutil.copy2(f, vendor / f.name)
+    monkeypatch.setattr(vendor_assets, "PYODIDE", vendor)
+    (tmp_path / "site").mkdir()
+    return vendor
 
 
-def test_numpy_wheel_is_checked_against_pyodides_lockfile(vendor_copy):
-    (wheel,) = vendor_assets.checked_wheels()
-    lock = json.loads((vendor_copy / "pyodide-lock.json").read_text())
-    assert hashlib.sha256(wheel.read_bytes()).hexdigest() == lock["packages"]["numpy"]["sha256"]
+def upstream_wheel(vendor):
+    return vendor / json.loads((vendor / "pyodide-lock.json").read_text())["packages"]["numpy"]["file_name"]
+
+
+def test_the_site_lockfile_names_the_trimmed_wheel_by_its_own_hash(vendor_copy):
+    dest = vendor_copy.parent / "site"
+    lock = vendor_assets.site_lockfile(dest)
+    entry = lock["packages"]["numpy"]
+    assert list(lock["packages"]) == ["numpy"]
+    assert entry["file_name"] == upstream_wheel(vendor_copy).name.replace("numpy-2.0.2-", "numpy-2.0.2-0site-")
+    assert hashlib.sha256((dest / entry["file_name"]).read_bytes()).hexdigest() == entry["sha256"]
+    assert [p.name for p in dest.iterdir()] == [entry["file_name"]]
+
+
+def test_the_trimmed_wheel_holds_upstream_files_unchanged_and_a_true_record(vendor_copy):
+    import base64
+    import zipfile
+    trimmed = vendor_copy / vendor_assets.site_wheel_name(upstream_wheel(vendor_copy).name)
+    with zipfile.ZipFile(upstream_wheel(vendor_copy)) as up, zipfile.ZipFile(trimmed) as z:
+        names = z.namelist()
+        record_name = next(n for n in names if n.endswith(".dist-info/RECORD"))
+        record = z.read(record_name).decode().splitlines()
+        for name in names:
+            if name != record_name:
+                assert z.read(name) == up.read(name), name
+        assert len(record) == len(names) and record[-1] == f"{record_name},,"
+        for line in record[:-1]:
+            name, digest, size = line.split(",")
+            data = z.read(name)
+            assert digest == "sha256=" + base64.urlsafe_b64encode(hashlib.sha256(data).digest()).rstrip(b"=").decode()
+            assert int(size) == len(data)
+        sources = {n for n in up.namelist() if n.endswith(".py") and "/tests/" not in n}
+        assert sources <= set(names)  # only compiled modules, stubs, headers and tests are left out
+        assert "numpy/_core/_multiarray_umath.cpython-312-wasm32-emscripten.so" in names
+        assert not [n for n in names if n.startswith("numpy/random/") and n.endswith(".so")]
+        assert len(names) < len(up.namelist()) and trimmed.stat().st_size < upstream_wheel(vendor_copy).stat().st_size
 
 
 def test_a_corrupted_wheel_fails_naming_the_file_and_both_hashes(vendor_copy):
-    (wheel,) = vendor_copy.glob("numpy-*.whl")
+    wheel = upstream_wheel(vendor_copy)
     wheel.write_bytes(wheel.read_bytes()[:-1] + b"!")
     bad = hashlib.sha256(wheel.read_bytes()).hexdigest()
     want = json.loads((vendor_copy / "pyodide-lock.json").read_text())["packages"]["numpy"]["sha256"]
     with pytest.raises(PluginError, match=f"{wheel.name}: sha256 {bad} does not match pyodide-lock.json's {want}"):
-        vendor_assets.checked_wheels()
+        vendor_assets.site_lockfile(vendor_copy.parent / "site")
 
 
-def test_a_missing_wheel_fails_naming_the_file(vendor_copy):
-    (wheel,) = vendor_copy.glob("numpy-*.whl")
+@pytest.mark.parametrize("which", ["upstream", "trimmed"])
+def test_a_missing_wheel_fails_naming_the_file(vendor_copy, which):
+    wheel = upstream_wheel(vendor_copy)
+    if which == "trimmed":
+        wheel = vendor_copy / vendor_assets.site_wheel_name(wheel.name)
     wheel.unlink()
     with pytest.raises(PluginError, match=f"vendored file missing: .*{re.escape(wheel.name)}"):
-        vendor_assets.checked_wheels()
+        vendor_assets.site_lockfile(vendor_copy.parent / "site")
 
 
 def test_math_is_typeset_at_build_time():

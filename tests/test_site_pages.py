@@ -59,7 +59,7 @@ def test_a_missing_wheel_gives_a_translated_error_keeps_the_numbers_and_retry_re
     expected = widget.evaluate("w => JSON.parse(w.dataset.messages)['status-error']")
     assert status.startswith(expected)
     assert ("无法" in status) if lang == "zh" else ("could not start" in status)
-    assert "numpy-2.0.2-cp312-cp312-pyodide_2024_0_wasm32.whl" in status  # the file is named
+    assert "numpy-2.0.2-0site-cp312-cp312-pyodide_2024_0_wasm32.whl" in status  # the file is named
     assert matrices(widget) == expected_matrices(START)
     retry = widget.locator('[data-role="retry"]')
     assert retry.is_visible()

@@ -29,18 +29,22 @@
         return;
       }
       this.setState("loading");
-      this.worker = new Worker(new URL("worker.js", here));
+      const indexURL = new URL("../pyodide/", here).href;
+      const worker = new Worker(new URL("worker.js", here));
+      this.worker = worker;
       this.worker.onmessage = ({ data }) => this.receive(data);
       this.worker.onerror = (event) => {
         event.preventDefault();
         this.fail(this.state === "ready" ? "error-crash" : "error-load", event.message);
       };
       this.timer = setTimeout(() => this.fail("error-timeout", ""), BOOT_TIMEOUT_MS);
-      this.worker.postMessage({
-        type: "boot",
-        indexURL: new URL("../pyodide/", here).href,
-        widgetsURL: new URL("widgets.zip", here).href,
-      });
+      worker.postMessage({ type: "boot", indexURL, widgetsURL: new URL("widgets.zip", here).href });
+      // Chromium reuses compiled wasm from its code cache in pages but not in workers: the page
+      // compiles Python's core (off the main thread) and hands the module over. Should that
+      // fail, the worker compiles it as Pyodide always does, and reports what went wrong.
+      WebAssembly.compileStreaming(fetch(`${indexURL}pyodide.asm.wasm`)).then(
+        (module) => worker.postMessage({ type: "core", module }),
+        () => worker.postMessage({ type: "core", module: null }));
     }
 
     receive(msg) {

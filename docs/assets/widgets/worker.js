@@ -5,6 +5,17 @@ const SITE_PACKAGES = "/lib/python3.12/site-packages";
 let pyodide = null;
 let api = null;
 
+// Python's core as the page compiled it (runtime.js), or null: then Pyodide compiles its own.
+// Pyodide instantiates its core through this one call, and nothing else here uses it.
+let coreArrived;
+const pageCompiledCore = new Promise((resolve) => { coreArrived = resolve; });
+const instantiateStreaming = WebAssembly.instantiateStreaming;
+WebAssembly.instantiateStreaming = async (source, imports) => {
+  const module = await pageCompiledCore;
+  if (!module) return instantiateStreaming(source, imports);
+  return { module, instance: await WebAssembly.instantiate(module, imports) };
+};
+
 // Pyodide can hang instead of failing when a file it fetches is missing or damaged (the wasm,
 // say, or a wheel whose integrity check fails): report the first failed download at once,
 // naming the file.
@@ -120,6 +131,7 @@ function call({ id, name, params }) {
 
 self.onmessage = ({ data }) => {
   if (data.type === "boot") boot(data);
+  else if (data.type === "core") coreArrived(data.module);
   else if (data.type === "call" && api) call(data);
   else postMessage({ type: "result", id: data.id, data: { error: { code: "not-ready" } } });
 };

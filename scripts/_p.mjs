@@ -1,0 +1,11 @@
+import { loadPyodide } from "pyodide";
+import { readFileSync } from "fs";
+const dir = process.argv[2];
+const t0 = performance.now(); const T = (n) => console.log(n, Math.round(performance.now() - t0));
+const snap = new Uint8Array(readFileSync(dir + "snapshot.bin"));
+T("read");
+const py = await loadPyodide({ indexURL: dir, _loadSnapshot: snap });
+T("restored");
+await py.loadPackage("numpy", { messageCallback: () => {} });
+T("loadPackage");
+py.runPython("import numpy"); T("numpy");

@@ -14,6 +14,12 @@ from widgets.params import ParamError, validate
 
 SHORTCODE = re.compile(r"<!-- md:widget ([a-z-]+)((?: [a-z0-9]+=[^\s]+)*) -->")
 RUNTIME = "assets/widgets/runtime.js"
+WORKER = "assets/widgets/worker.js"
+CHARSET = '<meta charset="utf-8">'
+# Where the Worker cannot be made (file://, say), the runtime tries again and reports why.
+EARLY_WORKER = ('try{const worker=new Worker("WORKER_URL"),said=[];'
+                'worker.onmessage=worker.onerror=(e)=>{e.preventDefault();said.push(e)};'
+                'window.gimbalWorker={worker,said}}catch{}')
 
 
 def page_language(page, config) -> str:
@@ -51,9 +57,11 @@ def on_page_markdown(markdown, page, config, files):
 
 
 def on_post_page(output, page, config):
-    # In <head>, async: Python starts booting while the article is still being parsed, and a
-    # text-only page never loads the runtime at all.
+    # Early in <head>: Python's worker starts before the article is parsed, and keeps what it
+    # says (a failed boot) until the async runtime takes it over. A text-only page gets neither.
     if "data-widget=" not in output:
         return output
-    tag = f'<script src="{get_relative_url(RUNTIME, page.url)}" async></script>'
-    return output.replace("</head>", f"  {tag}\n  </head>", 1)
+    worker = get_relative_url(WORKER, page.url)
+    tags = (f'<script>{EARLY_WORKER.replace("WORKER_URL", worker)}</script>'
+            f'<script src="{get_relative_url(RUNTIME, page.url)}" async></script>')
+    return output.replace(CHARSET, CHARSET + tags, 1)

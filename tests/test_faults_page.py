@@ -12,7 +12,7 @@ VENDORED = ["pyodide.js", "pyodide.asm.wasm", "python_stdlib.zip", "pyodide-lock
 # What a failed download makes the browser and Pyodide print: expected in these tests only.
 EXPECTED_NOISE = [r"status of 404", r"HTTP 404", r"(?i)failed to (load|fetch)", r"(?i)numpy",
                   r"(?i)pyodide", r"(?i)integrity", r"(?i)wasm", r"(?i)networkerror", r"(?i)importscripts",
-                  r"worker\.js net::ERR_FAILED"]
+                  r"worker\.js net::ERR_FAILED", r"installing the standard library"]
 
 
 def error_shown(page, lang, reason):
@@ -105,8 +105,7 @@ def test_the_worker_refuses_anything_but_known_widgets_with_valid_parameters(sit
         });
         const out = {};
         out.early = await ask({ type: 'call', id: 1, name: 'frame-explorer', params: {} });
-        out.boot = await ask({ type: 'boot', indexURL: new URL('../pyodide/', base).href,
-                               widgetsURL: base + 'widgets.zip' });
+        out.core = await ask({ type: 'core', module: null });  // the worker then compiles its own
         out.eval = await ask({ type: 'eval', id: 2, code: '1+1' });
         out.unknown = await ask({ type: 'call', id: 3, name: '__import__', params: { name: 'os' } });
         out.inf = await ask({ type: 'call', id: 4, name: 'frame-explorer', params: { a1: Infinity } });
@@ -121,7 +120,7 @@ def test_the_worker_refuses_anything_but_known_widgets_with_valid_parameters(sit
         return out;
     }""")
     assert answers["early"]["data"]["error"]["code"] == "not-ready"
-    assert answers["boot"]["type"] == "ready"
+    assert answers["core"]["type"] == "ready"
     assert answers["eval"]["data"]["error"]["code"] == "not-ready"
     assert answers["unknown"]["data"]["error"]["code"] == "unknown-widget"
     assert answers["inf"]["data"]["error"] == {"code": "not-a-number", "param": "a1", "value": "inf"}

@@ -29,20 +29,23 @@
         return;
       }
       this.setState("loading");
-      const indexURL = new URL("../pyodide/", here).href;
-      const worker = new Worker(new URL("worker.js", here));
+      // The first worker was started by the page's <head> (hooks/widget_shortcodes.py), which
+      // kept what it said until now; a restart makes a new one. Either boots by itself.
+      const early = window.gimbalWorker;
+      window.gimbalWorker = null;
+      const worker = early ? early.worker : new Worker(new URL("worker.js", here));
       this.worker = worker;
-      this.worker.onmessage = ({ data }) => this.receive(data);
-      this.worker.onerror = (event) => {
+      worker.onmessage = ({ data }) => this.receive(data);
+      worker.onerror = (event) => {
         event.preventDefault();
         this.fail(this.state === "ready" ? "error-crash" : "error-load", event.message);
       };
       this.timer = setTimeout(() => this.fail("error-timeout", ""), BOOT_TIMEOUT_MS);
-      worker.postMessage({ type: "boot", indexURL, widgetsURL: new URL("widgets.zip", here).href });
+      for (const event of early ? early.said : []) worker[`on${event.type}`](event);
       // Chromium reuses compiled wasm from its code cache in pages but not in workers: the page
       // compiles Python's core (off the main thread) and hands the module over. Should that
       // fail, the worker compiles it as Pyodide always does, and reports what went wrong.
-      WebAssembly.compileStreaming(fetch(`${indexURL}pyodide.asm.wasm`)).then(
+      WebAssembly.compileStreaming(fetch(new URL("../pyodide/pyodide.asm.wasm", here))).then(
         (module) => worker.postMessage({ type: "core", module }),
         () => worker.postMessage({ type: "core", module: null }));
     }

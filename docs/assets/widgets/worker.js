@@ -1,6 +1,8 @@
-// Web Worker: boots Pyodide with numpy, imports the `widgets` package, and answers
-// {type: "call", id, name, params} with {type: "result", id, data} — one Python call each.
+// Web Worker: boots Pyodide with numpy as soon as it starts, imports the `widgets` package, and
+// answers {type: "call", id, name, params} with {type: "result", id, data}: one Python call each.
 const PACKAGES = ["numpy"];
+const indexURL = new URL("../pyodide/", self.location).href;
+const widgetsURL = new URL("widgets.zip", self.location).href;
 const SITE_PACKAGES = "/lib/python3.12/site-packages";
 let pyodide = null;
 let api = null;
@@ -71,8 +73,8 @@ async function accelerator(indexURL, name) {
 // Restore Python from the build's memory snapshot (several times faster than initialising
 // it); Pyodide hangs on a damaged snapshot, hence the hash check. If the boot from it fails
 // (a missing lockfile, say), Python boots once more the ordinary way, which reports the error.
-async function loadPython(indexURL) {
-  const snapshot = await accelerator(indexURL, "snapshot.bin");
+async function loadPython(snapshotDownload) {
+  const snapshot = await snapshotDownload;
   if (snapshot) {
     try {
       return await loadPyodide({ indexURL, packages: PACKAGES, _loadSnapshot: snapshot });
@@ -83,12 +85,13 @@ async function loadPython(indexURL) {
   return loadPyodide({ indexURL, packages: PACKAGES });
 }
 
-async function boot({ indexURL, widgetsURL }) {
+async function boot() {
   try {
-    importScripts(`${indexURL}pyodide.js`);
-    // The package archive and numpy's bytecode download while Pyodide and numpy boot.
-    const [py, archive, numpyPyc] = await Promise.all([
-      loadPython(indexURL), fetchBytes(widgetsURL), accelerator(indexURL, "numpy-pyc.zip")]);
+    // These download, and are hash-checked, while Pyodide's scripts are evaluated.
+    const snapshot = accelerator(indexURL, "snapshot.bin");
+    const downloads = Promise.all([fetchBytes(widgetsURL), accelerator(indexURL, "numpy-pyc.zip")]);
+    importScripts(`${indexURL}pyodide.js`, `${indexURL}pyodide.asm.js`); // loadPyodide skips the second
+    const [py, [archive, numpyPyc]] = await Promise.all([loadPython(snapshot), downloads]);
     // Pyodide only logs a package that failed to load; say which one, instead of an ImportError later.
     for (const name of PACKAGES) {
       if (!(name in py.loadedPackages)) throw new Error(`${name} did not load (download or integrity check failed)`);
@@ -130,8 +133,9 @@ function call({ id, name, params }) {
 }
 
 self.onmessage = ({ data }) => {
-  if (data.type === "boot") boot(data);
-  else if (data.type === "core") coreArrived(data.module);
+  if (data.type === "core") coreArrived(data.module);
   else if (data.type === "call" && api) call(data);
   else postMessage({ type: "result", id: data.id, data: { error: { code: "not-ready" } } });
 };
+
+boot();

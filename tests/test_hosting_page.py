@@ -72,3 +72,22 @@ def test_no_nan_undefined_or_object_text_on_any_page(site, page, path):
     text = rendered_text(page, "body")
     for bad in ("NaN", "undefined", "[object Object]"):
         assert bad not in text
+
+
+def test_the_page_compiles_pythons_core_and_the_worker_downloads_it_not_again(site, page):
+    requested = []
+    page.on("request", lambda r: requested.append(r.url.rsplit("/", 1)[-1]))
+    site.open(ARTICLE["en"])
+    assert any(name.endswith(".whl") for name in requested)  # the worker's own requests are seen too
+    assert requested.count("pyodide.asm.wasm") == 1
+
+
+def test_a_host_that_sends_wasm_under_another_mime_type_still_goes_live(site, page):
+    def octet_stream(route):
+        response = route.fetch()
+        route.fulfill(response=response, headers={**response.headers, "content-type": "application/octet-stream"})
+
+    page.route("**/pyodide.asm.wasm", octet_stream)
+    site.open(ARTICLE["en"])
+    widget = page.locator('[data-widget="frame-explorer"]').first
+    assert widget.get_attribute("data-state") == "ready"

@@ -14,6 +14,17 @@
   // Anything but digits (ASCII or full-width), a sign, a dot or an exponent.
   const NOT_NUMERIC = /[^0-9\uFF10-\uFF19+\-.eE]/;
 
+  // Chromium reuses compiled wasm from its code cache in pages but not in workers: the page
+  // compiles Python's core (off the main thread) and the worker instantiates that module.
+  // null (a failed download): the worker downloads the core itself, and reports the failure.
+  async function compileCore() {
+    const response = await fetch(new URL("../pyodide/pyodide.asm.wasm", here));
+    if (!response.ok) return null;
+    // Streaming compilation needs the wasm MIME type; a host that sends another gets the bytes compiled.
+    if (response.headers.get("content-type") === "application/wasm") return WebAssembly.compileStreaming(response);
+    return WebAssembly.compile(await response.arrayBuffer());
+  }
+
   // One worker per page; every widget shares it.
   class Engine {
     constructor() {
@@ -42,10 +53,7 @@
       };
       this.timer = setTimeout(() => this.fail("error-timeout", ""), BOOT_TIMEOUT_MS);
       for (const event of early ? early.said : []) worker[`on${event.type}`](event);
-      // Chromium reuses compiled wasm from its code cache in pages but not in workers: the page
-      // compiles Python's core (off the main thread) and hands the module over. Should that
-      // fail, the worker compiles it as Pyodide always does, and reports what went wrong.
-      WebAssembly.compileStreaming(fetch(new URL("../pyodide/pyodide.asm.wasm", here))).then(
+      compileCore().then(
         (module) => worker.postMessage({ type: "core", module }),
         () => worker.postMessage({ type: "core", module: null }));
     }

@@ -8,7 +8,9 @@ let pyodide = null;
 let api = null;
 
 // Python's core as the page compiled it (runtime.js), or null: then Pyodide compiles its own.
-// Pyodide instantiates its core through this one call, and nothing else here uses it.
+// Pyodide instantiates its core through this one call, and nothing else here uses it; its own
+// download of the core is skipped when the page has compiled it (see self.fetch below).
+const CORE_URL = `${indexURL}pyodide.asm.wasm`;
 let coreArrived;
 const pageCompiledCore = new Promise((resolve) => { coreArrived = resolve; });
 const instantiateStreaming = WebAssembly.instantiateStreaming;
@@ -30,6 +32,7 @@ function bootFailed(detail) {
   self.close();
 }
 self.fetch = async (input, init) => {
+  if (String(input.url || input) === CORE_URL && (await pageCompiledCore)) return new Response(null);
   let response;
   try {
     response = await realFetch(input, init);

@@ -88,6 +88,20 @@ out.getvalue()
 `).toJs();
 writeFileSync(`${dir}/numpy-pyc.zip`, pyc);
 
+// A third of a snapshot's 64 KiB pages are all zeros: the file leaves them out. Layout, all
+// little-endian u32: total length, page count n, n page numbers; then those pages' bytes.
+// docs/assets/widgets/worker.js (withZeroPages) puts them back.
+const PAGE = 65536;
+function withoutZeroPages(snapshot) {
+  const kept = [];
+  for (let start = 0; start < snapshot.length; start += PAGE) {
+    if (snapshot.subarray(start, start + PAGE).some((byte) => byte !== 0)) kept.push(start / PAGE);
+  }
+  const head = new Uint32Array([snapshot.length, kept.length, ...kept]);
+  const pages = kept.map((k) => snapshot.subarray(k * PAGE, (k + 1) * PAGE));
+  return Buffer.concat([new Uint8Array(head.buffer), ...pages]);
+}
+
 const py = await loadPyodide({ indexURL, _makeSnapshot: true });
 for (const name of needed) {
   try {
@@ -96,6 +110,6 @@ for (const name of needed) {
     // A module that only imports once numpy is there (none expected): it is imported later.
   }
 }
-writeFileSync(`${dir}/snapshot.bin`, py.makeMemorySnapshot());
+writeFileSync(`${dir}/snapshot.bin`, withoutZeroPages(py.makeMemorySnapshot()));
 console.log(`make_boot_assets: ${needed.length} modules preimported in snapshot.bin; numpy-pyc.zip ${pyc.length} bytes; `
   + `${site} keeps ${kept.length} of numpy's extension modules`);

@@ -53,6 +53,24 @@ def test_vendored_runtime_is_in_the_site_and_the_wheel_matches_the_lockfile(buil
     assert list((site / "assets" / "katex" / "fonts").glob("*.woff2"))
 
 
+def test_the_snapshot_file_leaves_out_exactly_its_all_zero_pages(built):
+    import struct
+    site, _ = built
+    data = (site / "assets" / "pyodide" / "snapshot.bin").read_bytes()
+    length, count = struct.unpack_from("<2I", data)
+    pages = struct.unpack_from(f"<{count}I", data, 8)
+    page = 65536
+    assert pages[0] == 0  # Pyodide's own header
+    assert list(pages) == sorted(set(pages)) and pages[-1] < -(-length // page)
+    offset = 8 + 4 * count
+    for number in pages:
+        size = min(page, length - number * page)
+        assert any(data[offset:offset + size]), number  # a stored page is never all zeros
+        offset += size
+    assert offset == len(data)
+    assert 0.5 * length < len(data) < length  # about a third of the heap is zero pages
+
+
 def test_widgets_zip_holds_exactly_the_package_sources(built):
     import zipfile
     site, _ = built

@@ -156,6 +156,9 @@ def test_without_a_usable_boot_accelerator_python_boots_without_it(site, page, g
     has_pyc = worker.evaluate("""() => pyodide.runPython(
         "import importlib.util, os, numpy; os.path.exists(importlib.util.cache_from_source(numpy.__file__))")""")
     assert has_pyc == (accelerator != "numpy-pyc.zip")
+    # Python was restored from the snapshot exactly when that file was usable.
+    restored = worker.evaluate("() => ArrayBuffer.isView(pyodide._api.config._loadSnapshot)")
+    assert restored == (accelerator != "snapshot.bin")
 
 
 def set_slider(widget, name: str, value: float):

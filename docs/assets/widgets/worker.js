@@ -73,6 +73,22 @@ async function accelerator(indexURL, name) {
   }
 }
 
+// The snapshot as Pyodide wrote it, from the file without its all-zero pages (the layout is
+// described in scripts/make_boot_assets.mjs).
+function withZeroPages(file) {
+  const PAGE = 65536;
+  const [length, count] = new Uint32Array(file.buffer, file.byteOffset, 2);
+  const pages = new Uint32Array(file.buffer, file.byteOffset + 8, count);
+  const snapshot = new Uint8Array(length);
+  let offset = 8 + 4 * count;
+  for (const page of pages) {
+    const size = Math.min(PAGE, length - page * PAGE);
+    snapshot.set(file.subarray(offset, offset + size), page * PAGE);
+    offset += size;
+  }
+  return snapshot;
+}
+
 // Restore Python from the build's memory snapshot (several times faster than initialising
 // it); Pyodide hangs on a damaged snapshot, hence the hash check. If the boot from it fails
 // (a missing lockfile, say), Python boots once more the ordinary way, which reports the error.
@@ -80,7 +96,7 @@ async function loadPython(snapshotDownload) {
   const snapshot = await snapshotDownload;
   if (snapshot) {
     try {
-      return await loadPyodide({ indexURL, packages: PACKAGES, _loadSnapshot: snapshot });
+      return await loadPyodide({ indexURL, packages: PACKAGES, _loadSnapshot: withZeroPages(snapshot) });
     } catch {
       // fall through to the ordinary boot
     }

@@ -61,7 +61,7 @@ async function sha256(bytes) {
 // The optional boot accelerators of scripts/make_boot_assets.mjs: a file's bytes if its sha256
 // is the one the build recorded in boot.json, otherwise null (and Python boots without it).
 let bootHashes = null; // boot.json, fetched once for all accelerators
-async function accelerator(indexURL, name) {
+async function accelerator(name) {
   bootHashes ||= realFetch(`${indexURL}boot.json`).then((r) => (r.ok ? r.json() : {})).catch(() => ({}));
   try {
     const [file, hashes] = await Promise.all([realFetch(indexURL + name), bootHashes]);
@@ -107,8 +107,8 @@ async function loadPython(snapshotDownload) {
 async function boot() {
   try {
     // These download, and are hash-checked, while Pyodide's scripts are evaluated.
-    const snapshot = accelerator(indexURL, "snapshot.bin");
-    const downloads = Promise.all([fetchBytes(widgetsURL), accelerator(indexURL, "numpy-pyc.zip")]);
+    const snapshot = accelerator("snapshot.bin");
+    const downloads = Promise.all([fetchBytes(widgetsURL), accelerator("numpy-pyc.zip")]);
     importScripts(`${indexURL}pyodide.js`, `${indexURL}pyodide.asm.js`); // loadPyodide skips the second
     const [py, [archive, numpyPyc]] = await Promise.all([loadPython(snapshot), downloads]);
     // Pyodide only logs a package that failed to load; say which one, instead of an ImportError later.

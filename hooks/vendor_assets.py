@@ -3,7 +3,8 @@ the widgets package as a zip, and the licences that travel with them.
 
 A missing file or a numpy wheel whose sha256 differs from Pyodide's lockfile fails the build.
 The site serves the trimmed wheel that scripts/make_boot_assets.mjs derives from the checked
-one, under a lockfile of its own that names it with its sha256, for Pyodide to check.
+one, under the lockfile it writes beside it (site-lock.json), which names it with its sha256
+for Pyodide to check in the browser; the build checks that sha256 too.
 """
 import hashlib
 import json
@@ -35,28 +36,23 @@ def sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def site_wheel_name(upstream: str) -> str:
-    """numpy-2.0.2-cp312-… → numpy-2.0.2-0site-cp312-… (a wheel build tag: same version)."""
-    name, version, rest = upstream.split("-", 2)
-    return f"{name}-{version}-0site-{rest}"
+def checked(wheel: Path, want: str, lockfile: str) -> Path:
+    got = sha256(require(wheel))
+    if got != want:
+        raise PluginError(f"{wheel.name}: sha256 {got} does not match {lockfile}'s {want}")
+    return wheel
 
 
 def site_lockfile(dest: Path) -> dict:
-    """Check each upstream wheel against Pyodide's lockfile, then copy its trimmed version
-    to `dest`; returns the lockfile that lists only those, with their own sha256."""
+    """Check each upstream wheel against Pyodide's lockfile and its trimmed version against
+    site-lock.json, copy the trimmed ones to `dest`, and return site-lock.json."""
     lock = json.loads(require(PYODIDE / "pyodide-lock.json").read_text(encoding="utf-8"))
-    packages = {}
+    site = json.loads(require(PYODIDE / "site-lock.json").read_text(encoding="utf-8"))
     for pkg in WHEELS:
-        entry = lock["packages"][pkg]
-        wheel = require(PYODIDE / entry["file_name"])
-        got = sha256(wheel)
-        if got != entry["sha256"]:
-            raise PluginError(f"{wheel.name}: sha256 {got} does not match "
-                              f"pyodide-lock.json's {entry['sha256']}")
-        trimmed = require(PYODIDE / site_wheel_name(wheel.name))
-        shutil.copy2(trimmed, dest / trimmed.name)
-        packages[pkg] = {**entry, "file_name": trimmed.name, "sha256": sha256(trimmed)}
-    return {"info": lock["info"], "packages": packages}
+        checked(PYODIDE / lock["packages"][pkg]["file_name"], lock["packages"][pkg]["sha256"], "pyodide-lock.json")
+        entry = site["packages"][pkg]
+        shutil.copy2(checked(PYODIDE / entry["file_name"], entry["sha256"], "site-lock.json"), dest)
+    return site
 
 
 def write_widgets_zip(dest: Path):

@@ -6,10 +6,12 @@
 //   compiling them was most of `import numpy` in the browser), unpacked beside the sources;
 // - numpy-*-0site-*.whl: the upstream wheel without what the site never loads (extension
 //   modules that neither numpy nor the widgets import, type stubs, C headers, tests), since
-//   Pyodide unpacks and instantiates every file of a wheel. hooks/vendor_assets.py puts its
-//   sha256 in the site's lockfile, so Pyodide's integrity check covers it.
+//   Pyodide unpacks and instantiates every file of a wheel;
+// - site-lock.json: the site's lockfile, naming that wheel with its sha256 for Pyodide's
+//   integrity check (hooks/vendor_assets.py serves it once the upstream wheel checks out).
 // Usage: node scripts/make_boot_assets.mjs <vendor/pyodide dir>
 import { loadPyodide } from "pyodide";
+import { createHash } from "crypto";
 import { readdirSync, readFileSync, writeFileSync } from "fs";
 import { resolve } from "path";
 
@@ -33,9 +35,9 @@ for (const name of readdirSync(widgetsDir).filter((n) => n.endsWith(".py"))) {
 }
 const lock = JSON.parse(readFileSync(`${dir}/pyodide-lock.json`, "utf8"));
 const upstream = lock.packages.numpy.file_name;
-const site = upstream.replace(/^(numpy-[^-]+)-/, "$1-0site-");
+const site = upstream.replace(/^(numpy-[^-]+)-/, "$1-0site-"); // a wheel build tag: same version
 probe.FS.writeFile(`/tmp/${upstream}`, readFileSync(`${dir}/${upstream}`));
-const kept = probe.runPython(`
+const extensions = probe.runPython(`
 import base64, hashlib, io, os, sys, sysconfig, zipfile
 sys.path.insert(0, "/tmp/probe")
 import widgets.api
@@ -65,7 +67,11 @@ with zipfile.ZipFile("/tmp/${upstream}") as src, zipfile.ZipFile(out, "w", zipfi
 open("/tmp/site.whl", "wb").write(out.getvalue())
 sorted(loaded)
 `).toJs();
-writeFileSync(`${dir}/${site}`, probe.FS.readFile("/tmp/site.whl"));
+const siteWheel = probe.FS.readFile("/tmp/site.whl");
+writeFileSync(`${dir}/${site}`, siteWheel);
+const sha256 = createHash("sha256").update(siteWheel).digest("hex");
+const siteLock = { info: lock.info, packages: { numpy: { ...lock.packages.numpy, file_name: site, sha256 } } };
+writeFileSync(`${dir}/site-lock.json`, JSON.stringify(siteLock));
 
 // numpy's modules that `import numpy` loads, as unchecked-hash .pyc files: Python uses them
 // without comparing the source's timestamp, which unpacking the wheel resets. Paths are
@@ -112,4 +118,4 @@ for (const name of needed) {
 }
 writeFileSync(`${dir}/snapshot.bin`, withoutZeroPages(py.makeMemorySnapshot()));
 console.log(`make_boot_assets: ${needed.length} modules preimported in snapshot.bin; numpy-pyc.zip ${pyc.length} bytes; `
-  + `${site} keeps ${kept.length} of numpy's extension modules`);
+  + `${site} keeps ${extensions.length} of numpy's extension modules`);

@@ -86,6 +86,10 @@ def upstream_wheel(vendor):
     return vendor / json.loads((vendor / "pyodide-lock.json").read_text())["packages"]["numpy"]["file_name"]
 
 
+def trimmed_wheel(vendor):
+    return vendor / json.loads((vendor / "site-lock.json").read_text())["packages"]["numpy"]["file_name"]
+
+
 def test_the_site_lockfile_names_the_trimmed_wheel_by_its_own_hash(vendor_copy):
     dest = vendor_copy.parent / "site"
     lock = vendor_assets.site_lockfile(dest)
@@ -99,7 +103,7 @@ def test_the_site_lockfile_names_the_trimmed_wheel_by_its_own_hash(vendor_copy):
 def test_the_trimmed_wheel_holds_upstream_files_unchanged_and_a_true_record(vendor_copy):
     import base64
     import zipfile
-    trimmed = vendor_copy / vendor_assets.site_wheel_name(upstream_wheel(vendor_copy).name)
+    trimmed = trimmed_wheel(vendor_copy)
     with zipfile.ZipFile(upstream_wheel(vendor_copy)) as up, zipfile.ZipFile(trimmed) as z:
         names = z.namelist()
         record_name = next(n for n in names if n.endswith(".dist-info/RECORD"))
@@ -129,11 +133,20 @@ def test_a_corrupted_wheel_fails_naming_the_file_and_both_hashes(vendor_copy):
         vendor_assets.site_lockfile(vendor_copy.parent / "site")
 
 
+def test_a_corrupted_trimmed_wheel_fails_naming_the_site_lockfile(vendor_copy):
+    wheel = trimmed_wheel(vendor_copy)
+    wheel.write_bytes(wheel.read_bytes()[:-1] + b"!")
+    bad = hashlib.sha256(wheel.read_bytes()).hexdigest()
+    want = json.loads((vendor_copy / "site-lock.json").read_text())["packages"]["numpy"]["sha256"]
+    with pytest.raises(PluginError, match=f"{wheel.name}: sha256 {bad} does not match site-lock.json's {want}"):
+        vendor_assets.site_lockfile(vendor_copy.parent / "site")
+
+
 @pytest.mark.parametrize("which", ["upstream", "trimmed"])
 def test_a_missing_wheel_fails_naming_the_file(vendor_copy, which):
     wheel = upstream_wheel(vendor_copy)
     if which == "trimmed":
-        wheel = vendor_copy / vendor_assets.site_wheel_name(wheel.name)
+        wheel = trimmed_wheel(vendor_copy)
     wheel.unlink()
     with pytest.raises(PluginError, match=f"vendored file missing: .*{re.escape(wheel.name)}"):
         vendor_assets.site_lockfile(vendor_copy.parent / "site")

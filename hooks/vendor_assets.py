@@ -19,7 +19,7 @@ PYODIDE = ROOT / "vendor" / "pyodide"
 KATEX = ROOT / "node_modules" / "katex"
 CORE = ("pyodide.js", "pyodide.asm.js", "pyodide.asm.wasm", "python_stdlib.zip")
 # Made by scripts/make_boot_assets.mjs; the worker uses each only if its hash is in boot.json.
-ACCELERATORS = ("snapshot.bin", "numpy-pyc.zip")
+ACCELERATORS = ("snapshot.bin", "numpy-files.gz")
 WHEELS = ("numpy",)
 # Fixed timestamp so the zip's bytes depend only on the sources.
 ZIP_DATE = (2024, 1, 1, 0, 0, 0)

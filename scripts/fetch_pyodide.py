@@ -72,7 +72,7 @@ def main():
         if not wheel.exists() or sha256(wheel) != entry["sha256"]:
             fetch_wheel(entry["file_name"], entry["sha256"])
         print(f"fetch_pyodide: {entry['file_name']} sha256 ok")
-    # The boot snapshot and numpy's bytecode depend on the exact Pyodide build and its numpy.
+    # The boot snapshot and numpy's files depend on the exact Pyodide build and its numpy.
     subprocess.run(["node", str(ROOT / "scripts" / "make_boot_assets.mjs"), str(OUT)], check=True, cwd=ROOT)
 
 

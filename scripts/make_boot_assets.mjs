@@ -2,16 +2,19 @@
 // - snapshot.bin: a memory snapshot of Python initialised, with the standard-library modules
 //   that numpy and the package loader import already imported (numpy itself is a dynamic
 //   library and cannot be in a snapshot; the worker loads it after the restore);
-// - numpy-pyc.zip: numpy's modules compiled to bytecode (its wheel ships only sources, and
-//   compiling them was most of `import numpy` in the browser), unpacked beside the sources;
 // - numpy-*-0site-*.whl: the upstream wheel without what the site never loads (extension
 //   modules that neither numpy nor the widgets import, type stubs, C headers, tests), since
 //   Pyodide unpacks and instantiates every file of a wheel;
 // - site-lock.json: the site's lockfile, naming that wheel with its sha256 for Pyodide's
-//   integrity check (hooks/vendor_assets.py serves it once the upstream wheel checks out).
+//   integrity check (hooks/vendor_assets.py serves it once the upstream wheel checks out);
+// - numpy-files.gz: that wheel's files with numpy's modules compiled to bytecode (the wheel
+//   ships only sources, and compiling them was most of `import numpy` in the browser), which
+//   the worker writes straight into Python's file system: unpacking the wheel in Python took
+//   longer than anything else after the restore. The wheel is then not downloaded at all.
 // Usage: node scripts/make_boot_assets.mjs <vendor/pyodide dir>
 import { loadPyodide } from "pyodide";
 import { createHash } from "crypto";
+import { gzipSync } from "zlib";
 import { readdirSync, readFileSync, writeFileSync } from "fs";
 import { resolve } from "path";
 
@@ -73,26 +76,28 @@ const sha256 = createHash("sha256").update(siteWheel).digest("hex");
 const siteLock = { info: lock.info, packages: { numpy: { ...lock.packages.numpy, file_name: site, sha256 } } };
 writeFileSync(`${dir}/site-lock.json`, JSON.stringify(siteLock));
 
-// numpy's modules that `import numpy` loads, as unchecked-hash .pyc files: Python uses them
-// without comparing the source's timestamp, which unpacking the wheel resets. Paths are
-// relative to site-packages; the zip's bytes depend only on the sources.
-const pyc = probe.runPython(`
-import importlib.util, io, os, py_compile, sys, sysconfig, zipfile
+// numpy installed: the trimmed wheel's files, and the modules that `import numpy` loads as
+// unchecked-hash .pyc files (Python uses them without comparing the source's timestamp, which
+// writing the files resets). Layout, gzip-compressed: u32 LE length of a JSON list of
+// [path relative to site-packages, size], that list, then the files' bytes in its order.
+// docs/assets/widgets/worker.js (writeFiles) writes them into Python's file system.
+const files = probe.runPython(`
+import importlib.util, json, os, py_compile, struct, sys, sysconfig, zipfile
 site = sysconfig.get_paths()["purelib"]
+with zipfile.ZipFile("/tmp/site.whl") as wheel:
+    files = [(name, wheel.read(name)) for name in wheel.namelist()]
 sources = sorted(m.__file__ for name, m in list(sys.modules.items())
                  if name.split(".")[0] == "numpy" and (getattr(m, "__file__", None) or "").endswith(".py"))
-out = io.BytesIO()
-with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
-    for source in sources:
-        compiled = py_compile.compile(source, cfile="/tmp/module.pyc", doraise=True,
-                                      invalidation_mode=py_compile.PycInvalidationMode.UNCHECKED_HASH)
-        info = zipfile.ZipInfo(os.path.relpath(importlib.util.cache_from_source(source), site), (2024, 1, 1, 0, 0, 0))
-        info.compress_type = zipfile.ZIP_DEFLATED
-        with open(compiled, "rb") as f:
-            z.writestr(info, f.read())
-out.getvalue()
+for source in sources:
+    compiled = py_compile.compile(source, cfile="/tmp/module.pyc", doraise=True,
+                                  invalidation_mode=py_compile.PycInvalidationMode.UNCHECKED_HASH)
+    with open(compiled, "rb") as f:
+        files.append((os.path.relpath(importlib.util.cache_from_source(source), site), f.read()))
+head = json.dumps([[path, len(data)] for path, data in files]).encode()
+struct.pack("<I", len(head)) + head + b"".join(data for _, data in files)
 `).toJs();
-writeFileSync(`${dir}/numpy-pyc.zip`, pyc);
+const numpyFiles = gzipSync(files, { level: 9 });
+writeFileSync(`${dir}/numpy-files.gz`, numpyFiles);
 
 // A third of a snapshot's 64 KiB pages are all zeros: the file leaves them out. Layout, all
 // little-endian u32: total length, page count n, n page numbers; then those pages' bytes.
@@ -117,5 +122,5 @@ for (const name of needed) {
   }
 }
 writeFileSync(`${dir}/snapshot.bin`, withoutZeroPages(py.makeMemorySnapshot()));
-console.log(`make_boot_assets: ${needed.length} modules preimported in snapshot.bin; numpy-pyc.zip ${pyc.length} bytes; `
+console.log(`make_boot_assets: ${needed.length} modules preimported in snapshot.bin; numpy-files.gz ${numpyFiles.length} bytes; `
   + `${site} keeps ${extensions.length} of numpy's extension modules`);

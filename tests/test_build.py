@@ -71,6 +71,33 @@ def test_the_snapshot_file_leaves_out_exactly_its_all_zero_pages(built):
     assert 0.5 * length < len(data) < length  # about a third of the heap is zero pages
 
 
+def test_numpys_files_are_the_served_wheel_plus_the_bytecode_of_its_sources(built):
+    import gzip
+    import importlib.util
+    import struct
+    import zipfile
+    site, _ = built
+    pyodide = site / "assets" / "pyodide"
+    image = gzip.decompress((pyodide / "numpy-files.gz").read_bytes())
+    (head_length,) = struct.unpack_from("<I", image)
+    files, offset = {}, 4 + head_length
+    for path, size in json.loads(image[4:offset]):
+        files[path] = image[offset:offset + size]
+        offset += size
+    assert offset == len(image)
+    wheel = json.loads((pyodide / "pyodide-lock.json").read_text())["packages"]["numpy"]["file_name"]
+    with zipfile.ZipFile(pyodide / wheel) as z:
+        assert {name: z.read(name) for name in z.namelist()} == {p: d for p, d in files.items() if not p.endswith(".pyc")}
+    compiled = [p for p in files if p.endswith(".pyc")]
+    assert "numpy/__pycache__/__init__.cpython-312.pyc" in compiled and len(compiled) > 50
+    for path in compiled:
+        source = importlib.util.source_from_cache(path)
+        assert source in files
+        # Python 3.12's magic number, then a check-free hash-based header (PEP 552: flags 0b01).
+        assert files[path][:4] == (3531).to_bytes(2, "little") + b"\r\n", path
+        assert struct.unpack_from("<I", files[path], 4)[0] == 0b01, path
+
+
 def test_widgets_zip_holds_exactly_the_package_sources(built):
     import zipfile
     site, _ = built

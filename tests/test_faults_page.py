@@ -7,8 +7,7 @@ from tests.pages import ARTICLE, expected_matrices, matrices, settle
 
 pytestmark = pytest.mark.page
 START = {"order": "xyz", "frame": "intrinsic", "a1": 30.0, "a2": 90.0, "a3": 20.0}
-VENDORED = ["pyodide.js", "pyodide.asm.wasm", "python_stdlib.zip", "pyodide-lock.json",
-            "numpy-2.0.2-0site-cp312-cp312-pyodide_2024_0_wasm32.whl", "widgets.zip", "worker.js"]
+VENDORED = ["pyodide.js", "pyodide.asm.wasm", "python_stdlib.zip", "pyodide-lock.json", "widgets.zip", "worker.js"]
 # What a failed download makes the browser and Pyodide print: expected in these tests only.
 EXPECTED_NOISE = [r"status of 404", r"HTTP 404", r"(?i)failed to (load|fetch)", r"(?i)numpy",
                   r"(?i)pyodide", r"(?i)integrity", r"(?i)wasm", r"(?i)networkerror", r"(?i)importscripts",
@@ -50,6 +49,7 @@ def test_a_corrupted_wheel_fails_the_integrity_check(site, page, guard, lang):
         route.fulfill(status=200, body=body[:-1] + bytes([body[-1] ^ 1]),
                       headers={"content-type": "application/octet-stream"})
 
+    page.route("**/numpy-files.gz", lambda r: r.fulfill(status=404, body="gone"))  # numpy then comes from its wheel
     page.route("**/numpy-*.whl", corrupt)
     site.open(ARTICLE[lang], state="error")
     status = error_shown(page, lang, "error-load").locator('[data-role="status"]').text_content()
@@ -134,7 +134,7 @@ def test_the_worker_refuses_anything_but_known_widgets_with_valid_parameters(sit
 
 
 @pytest.mark.parametrize("fault", ["missing", "corrupted"])
-@pytest.mark.parametrize("accelerator", ["snapshot.bin", "numpy-pyc.zip"])
+@pytest.mark.parametrize("accelerator", ["snapshot.bin", "numpy-files.gz"])
 def test_without_a_usable_boot_accelerator_python_boots_without_it(site, page, guard, accelerator, fault):
     for noise in EXPECTED_NOISE + [r"(?i)snapshot", r"(?i)magic"]:
         guard.allow(noise)
@@ -152,10 +152,12 @@ def test_without_a_usable_boot_accelerator_python_boots_without_it(site, page, g
     assert seen
     assert matrices(page.locator('[data-widget="frame-explorer"]').first) == expected_matrices(START)
     worker = next(w for w in page.workers if "widgets/worker.js" in w.url)
-    # numpy imported from its shipped bytecode exactly when that zip was usable.
+    # numpy was written from its files, with their bytecode, exactly when they were usable;
+    # otherwise Pyodide installed its wheel.
     has_pyc = worker.evaluate("""() => pyodide.runPython(
         "import importlib.util, os, numpy; os.path.exists(importlib.util.cache_from_source(numpy.__file__))")""")
-    assert has_pyc == (accelerator != "numpy-pyc.zip")
+    assert has_pyc == (accelerator != "numpy-files.gz")
+    assert worker.evaluate("() => 'numpy' in pyodide.loadedPackages") == (accelerator == "numpy-files.gz")
     # Python was restored from the snapshot exactly when that file was usable.
     restored = worker.evaluate("() => ArrayBuffer.isView(pyodide._api.config._loadSnapshot)")
     assert restored == (accelerator != "snapshot.bin")

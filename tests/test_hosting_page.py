@@ -78,8 +78,9 @@ def test_the_page_compiles_pythons_core_and_the_worker_downloads_it_not_again(si
     requested = []
     page.on("request", lambda r: requested.append(r.url.rsplit("/", 1)[-1]))
     site.open(ARTICLE["en"])
-    assert any(name.endswith(".whl") for name in requested)  # the worker's own requests are seen too
+    assert requested.count("numpy-files.gz") == 1  # the worker's own requests are seen too
     assert requested.count("pyodide.asm.wasm") == 1
+    assert not [name for name in requested if name.endswith(".whl")]  # numpy came as files, not again as a wheel
 
 
 def test_a_host_that_sends_wasm_under_another_mime_type_still_goes_live(site, page):

@@ -1,6 +1,5 @@
 // Web Worker: boots Pyodide with numpy as soon as it starts, imports the `widgets` package, and
 // answers {type: "call", id, name, params} with {type: "result", id, data}: one Python call each.
-const PACKAGES = ["numpy"];
 const indexURL = new URL("../pyodide/", self.location).href;
 const widgetsURL = new URL("widgets.zip", self.location).href;
 const SITE_PACKAGES = "/lib/python3.12/site-packages";
@@ -89,6 +88,25 @@ function withZeroPages(file) {
   return snapshot;
 }
 
+// numpy's files as make_boot_assets.mjs laid them out in numpy-files.gz, written into Python's
+// site-packages: the extension modules load when `import numpy` opens them.
+async function inflated(gzipped) {
+  const stream = new Blob([gzipped]).stream().pipeThrough(new DecompressionStream("gzip"));
+  return new Uint8Array(await new Response(stream).arrayBuffer());
+}
+
+function writeFiles(py, image) {
+  const headLength = new DataView(image.buffer, image.byteOffset).getUint32(0, true);
+  const files = JSON.parse(new TextDecoder().decode(image.subarray(4, 4 + headLength)));
+  let offset = 4 + headLength;
+  for (const [path, size] of files) {
+    const full = `${SITE_PACKAGES}/${path}`;
+    py.FS.mkdirTree(full.slice(0, full.lastIndexOf("/")));
+    py.FS.writeFile(full, image.subarray(offset, offset + size));
+    offset += size;
+  }
+}
+
 // Restore Python from the build's memory snapshot (several times faster than initialising
 // it); Pyodide hangs on a damaged snapshot, hence the hash check. If the boot from it fails
 // (a missing lockfile, say), Python boots once more the ordinary way, which reports the error.
@@ -96,26 +114,35 @@ async function loadPython(snapshotDownload) {
   const snapshot = await snapshotDownload;
   if (snapshot) {
     try {
-      return await loadPyodide({ indexURL, packages: PACKAGES, _loadSnapshot: withZeroPages(snapshot) });
+      return await loadPyodide({ indexURL, _loadSnapshot: withZeroPages(snapshot) });
     } catch {
       // fall through to the ordinary boot
     }
   }
-  return loadPyodide({ indexURL, packages: PACKAGES });
+  return loadPyodide({ indexURL });
+}
+
+// numpy from its files when they came and check out, otherwise from its wheel, by Pyodide.
+async function installNumpy(py, files) {
+  if (files) {
+    writeFiles(py, files);
+    return;
+  }
+  await py.loadPackage("numpy");
+  // Pyodide only logs a package that failed to load; say so, instead of an ImportError later.
+  if (!("numpy" in py.loadedPackages)) throw new Error("numpy did not load (download or integrity check failed)");
 }
 
 async function boot() {
   try {
-    // These download, and are hash-checked, while Pyodide's scripts are evaluated.
+    // These download, are hash-checked, and numpy's files are inflated while Pyodide's
+    // scripts are evaluated and Python is restored.
     const snapshot = accelerator("snapshot.bin");
-    const downloads = Promise.all([fetchBytes(widgetsURL), accelerator("numpy-pyc.zip")]);
+    const numpyFiles = accelerator("numpy-files.gz").then((gz) => gz && inflated(gz)).catch(() => null);
+    const downloads = Promise.all([fetchBytes(widgetsURL), numpyFiles]);
     importScripts(`${indexURL}pyodide.js`, `${indexURL}pyodide.asm.js`); // loadPyodide skips the second
-    const [py, [archive, numpyPyc]] = await Promise.all([loadPython(snapshot), downloads]);
-    // Pyodide only logs a package that failed to load; say which one, instead of an ImportError later.
-    for (const name of PACKAGES) {
-      if (!(name in py.loadedPackages)) throw new Error(`${name} did not load (download or integrity check failed)`);
-    }
-    if (numpyPyc) py.unpackArchive(numpyPyc, "zip", { extractDir: SITE_PACKAGES });
+    const [py, [archive, files]] = await Promise.all([loadPython(snapshot), downloads]);
+    await installNumpy(py, files);
     py.unpackArchive(archive, "zip");
     api = py.pyimport("widgets.api");
     pyodide = py;

@@ -26,6 +26,7 @@ from tests.conftest import CHROMIUM_FLAGS, build_site  # noqa: E402
 WIDGET_PAGE, TEXT_PAGE, NAIVE_PAGE = "/article/", "/", "/bench-naive/"
 READY_TIMEOUT_MS = 120_000
 DRAG_HZ, DRAG_SECONDS, SINGLE_INPUTS = 60, 2, 30
+REVISIT_AFTER_MS = 3000  # time for the browser to write its code caches after a first visit
 
 # Installed before any page script: when each widget turned ready, and every long task.
 PROBE = """
@@ -111,7 +112,10 @@ class Counting(http.server.SimpleHTTPRequestHandler):
     def copyfile(self, source, outputfile):
         data = source.read()
         Counting.served.append(data)
-        outputfile.write(data)
+        try:
+            outputfile.write(data)
+        except (BrokenPipeError, ConnectionResetError):
+            pass  # a tab closed while it was still downloading (before a revisit)
 
     def log_message(self, *args):
         pass
@@ -122,19 +126,27 @@ def percentile(values, q):
     return values[min(len(values) - 1, int(round(q * (len(values) - 1))))]
 
 
-def load(browser, url, warm):
-    """Navigation-relative times: first paint, first widget ready, all ready; long tasks."""
-    context = browser.new_context()
-    context.add_init_script(PROBE)
-    page = context.new_page()
-    if warm:
-        page.goto(url)
-        page.wait_for_function("() => document.querySelectorAll('[data-widget]').length === __bench.ready.length",
-                               timeout=READY_TIMEOUT_MS)
-    Counting.served.clear()
-    page.goto(url)
+def all_ready(page):
     page.wait_for_function("() => document.querySelectorAll('[data-widget]').length === __bench.ready.length",
                            timeout=READY_TIMEOUT_MS)
+
+
+def load(context, url, visit):
+    """Navigation-relative times: first paint, first widget ready, all ready; long tasks.
+    visit: "cold" (an empty cache), "warm" (the same tab loads the page again), or "revisit"
+    (a new tab, a while after a first visit, in a profile on disk: its code caches are kept)."""
+    context.add_init_script(PROBE)
+    page = context.new_page()
+    if visit != "cold":
+        page.goto(url)
+        all_ready(page)
+    if visit == "revisit":
+        page.wait_for_timeout(REVISIT_AFTER_MS)
+        page.close()
+        page = context.new_page()
+    Counting.served.clear()
+    page.goto(url)
+    all_ready(page)
     page.wait_for_function("() => __bench.fcp !== null")
     b = page.evaluate("""() => ({ ...__bench,
         prerendered: !!document.querySelector('[data-widget][data-state] [data-cell]') &&
@@ -145,7 +157,7 @@ def load(browser, url, warm):
     out = {"paint": numbers, "first": ready[0], "all": ready[-1],
            "longest": max(tasks, default=0.0), "tbt": sum(max(0.0, d - 50) for d in tasks),
            "shift": b["shift"]}
-    return out, page, context
+    return out, page
 
 
 def inputs(page):
@@ -190,15 +202,18 @@ def main():
     add = lambda key, who, v: rows.setdefault((key, who), []).append(v)
     with sync_playwright() as p:
         exe = shutil.which("chromium")
-        browser = p.chromium.launch(executable_path=exe, args=CHROMIUM_FLAGS) if exe else p.chromium.launch()
+        launch = {"executable_path": exe, "args": CHROMIUM_FLAGS} if exe else {}
+        browser = p.chromium.launch(**launch)
         for _ in range(runs):
             for who, path in (("site", WIDGET_PAGE), ("naive", NAIVE_PAGE)):
-                for warm in (False, True):
-                    times, page, context = load(browser, base + path, warm)
-                    kind = "warm" if warm else "cold"
+                for visit in ("cold", "warm", "revisit"):
+                    # Playwright's contexts are incognito, with no code cache: a revisit needs a real profile.
+                    profile = tempfile.mkdtemp(prefix="gimbal-profile-") if visit == "revisit" else None
+                    context = p.chromium.launch_persistent_context(profile, **launch) if profile else browser.new_context()
+                    times, page = load(context, base + path, visit)
                     for key in ("paint", "first", "all"):
-                        add(f"{kind} {key}", who, times[key])
-                    if not warm:
+                        add(f"{visit} {key}", who, times[key])
+                    if visit == "cold":
                         add("boot longest task", who, times["longest"])
                         add("boot total blocking", who, times["tbt"])
                         add("boot layout shift", who, times["shift"])
@@ -208,6 +223,8 @@ def main():
                         for key, value in inputs(page).items():
                             add(key, who, value)
                     context.close()
+                    if profile:
+                        shutil.rmtree(profile)
             context = browser.new_context()
             Counting.served.clear()
             context.new_page().goto(base + TEXT_PAGE, wait_until="load")
@@ -226,6 +243,8 @@ LABELS = {
     "cold paint": "cold: first paint of the numbers (ms)", "cold first": "cold: first widget ready (ms)",
     "cold all": "cold: all widgets ready (ms)", "warm paint": "warm: first paint of the numbers (ms)",
     "warm first": "warm: first widget ready (ms)", "warm all": "warm: all widgets ready (ms)",
+    "revisit paint": "revisit, new tab: first paint of the numbers (ms)",
+    "revisit first": "revisit, new tab: first widget ready (ms)", "revisit all": "revisit, new tab: all widgets ready (ms)",
     "boot longest task": "boot: longest main-thread task (ms)", "boot total blocking": "boot: total blocking time (ms)",
     "boot layout shift": "boot: cumulative layout shift, until all ready",
     "input_dom_p50": "input -> DOM update, p50 (ms)", "input_dom_p95": "input -> DOM update, p95 (ms)",

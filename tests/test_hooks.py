@@ -82,12 +82,16 @@ def vendor_copy(tmp_path, monkeypatch):
     return vendor
 
 
-def upstream_wheel(vendor):
-    return vendor / json.loads((vendor / "pyodide-lock.json").read_text())["packages"]["numpy"]["file_name"]
+# Each lockfile names one wheel: Pyodide's the upstream one, the site's the trimmed one.
+UPSTREAM, TRIMMED = "pyodide-lock.json", "site-lock.json"
 
 
-def trimmed_wheel(vendor):
-    return vendor / json.loads((vendor / "site-lock.json").read_text())["packages"]["numpy"]["file_name"]
+def numpy_entry(vendor, lockfile: str) -> dict:
+    return json.loads((vendor / lockfile).read_text())["packages"]["numpy"]
+
+
+def wheel_of(vendor, lockfile: str):
+    return vendor / numpy_entry(vendor, lockfile)["file_name"]
 
 
 def test_the_site_lockfile_names_the_trimmed_wheel_by_its_own_hash(vendor_copy):
@@ -95,7 +99,7 @@ def test_the_site_lockfile_names_the_trimmed_wheel_by_its_own_hash(vendor_copy):
     lock = vendor_assets.site_lockfile(dest)
     entry = lock["packages"]["numpy"]
     assert list(lock["packages"]) == ["numpy"]
-    assert entry["file_name"] == upstream_wheel(vendor_copy).name.replace("numpy-2.0.2-", "numpy-2.0.2-0site-")
+    assert entry["file_name"] == wheel_of(vendor_copy, UPSTREAM).name.replace("numpy-2.0.2-", "numpy-2.0.2-0site-")
     assert hashlib.sha256((dest / entry["file_name"]).read_bytes()).hexdigest() == entry["sha256"]
     assert [p.name for p in dest.iterdir()] == [entry["file_name"]]
 
@@ -103,8 +107,8 @@ def test_the_site_lockfile_names_the_trimmed_wheel_by_its_own_hash(vendor_copy):
 def test_the_trimmed_wheel_holds_upstream_files_unchanged_and_a_true_record(vendor_copy):
     import base64
     import zipfile
-    trimmed = trimmed_wheel(vendor_copy)
-    with zipfile.ZipFile(upstream_wheel(vendor_copy)) as up, zipfile.ZipFile(trimmed) as z:
+    trimmed = wheel_of(vendor_copy, TRIMMED)
+    with zipfile.ZipFile(wheel_of(vendor_copy, UPSTREAM)) as up, zipfile.ZipFile(trimmed) as z:
         names = z.namelist()
         record_name = next(n for n in names if n.endswith(".dist-info/RECORD"))
         record = z.read(record_name).decode().splitlines()
@@ -121,32 +125,22 @@ def test_the_trimmed_wheel_holds_upstream_files_unchanged_and_a_true_record(vend
         assert sources <= set(names)  # only compiled modules, stubs, headers and tests are left out
         assert "numpy/_core/_multiarray_umath.cpython-312-wasm32-emscripten.so" in names
         assert not [n for n in names if n.startswith("numpy/random/") and n.endswith(".so")]
-        assert len(names) < len(up.namelist()) and trimmed.stat().st_size < upstream_wheel(vendor_copy).stat().st_size
+        assert len(names) < len(up.namelist()) and trimmed.stat().st_size < wheel_of(vendor_copy, UPSTREAM).stat().st_size
 
 
-def test_a_corrupted_wheel_fails_naming_the_file_and_both_hashes(vendor_copy):
-    wheel = upstream_wheel(vendor_copy)
+@pytest.mark.parametrize("lockfile", [UPSTREAM, TRIMMED])
+def test_a_corrupted_wheel_fails_naming_the_file_its_lockfile_and_both_hashes(vendor_copy, lockfile):
+    wheel = wheel_of(vendor_copy, lockfile)
     wheel.write_bytes(wheel.read_bytes()[:-1] + b"!")
     bad = hashlib.sha256(wheel.read_bytes()).hexdigest()
-    want = json.loads((vendor_copy / "pyodide-lock.json").read_text())["packages"]["numpy"]["sha256"]
-    with pytest.raises(PluginError, match=f"{wheel.name}: sha256 {bad} does not match pyodide-lock.json's {want}"):
+    want = numpy_entry(vendor_copy, lockfile)["sha256"]
+    with pytest.raises(PluginError, match=f"{wheel.name}: sha256 {bad} does not match {lockfile}'s {want}"):
         vendor_assets.site_lockfile(vendor_copy.parent / "site")
 
 
-def test_a_corrupted_trimmed_wheel_fails_naming_the_site_lockfile(vendor_copy):
-    wheel = trimmed_wheel(vendor_copy)
-    wheel.write_bytes(wheel.read_bytes()[:-1] + b"!")
-    bad = hashlib.sha256(wheel.read_bytes()).hexdigest()
-    want = json.loads((vendor_copy / "site-lock.json").read_text())["packages"]["numpy"]["sha256"]
-    with pytest.raises(PluginError, match=f"{wheel.name}: sha256 {bad} does not match site-lock.json's {want}"):
-        vendor_assets.site_lockfile(vendor_copy.parent / "site")
-
-
-@pytest.mark.parametrize("which", ["upstream", "trimmed"])
-def test_a_missing_wheel_fails_naming_the_file(vendor_copy, which):
-    wheel = upstream_wheel(vendor_copy)
-    if which == "trimmed":
-        wheel = trimmed_wheel(vendor_copy)
+@pytest.mark.parametrize("lockfile", [UPSTREAM, TRIMMED])
+def test_a_missing_wheel_fails_naming_the_file(vendor_copy, lockfile):
+    wheel = wheel_of(vendor_copy, lockfile)
     wheel.unlink()
     with pytest.raises(PluginError, match=f"vendored file missing: .*{re.escape(wheel.name)}"):
         vendor_assets.site_lockfile(vendor_copy.parent / "site")

@@ -34,6 +34,9 @@ def test_chinese_search_finds_a_chinese_word(site):
     page = site.open("/")
     page.locator("label.md-search__icon, .md-search__input").first.click()
     page.locator(".md-search__input").fill("万向锁")
+    # Material reads the query on keyup (or focus, or when its index is ready); fill() sends no
+    # key, so without one the query could be missed. An IME likewise ends with a key release.
+    page.locator(".md-search__input").press("End")
     results = page.locator(".md-search-result__item")
     results.first.wait_for(timeout=90_000)  # the search worker indexes the site first
     assert "万向锁" in results.first.inner_text().replace("\u200b", "")

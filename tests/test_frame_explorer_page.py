@@ -175,9 +175,10 @@ def test_dragging_the_figure_orbits_the_camera_and_reset_restores_it(explorer):
     page, widget = explorer
     svg = widget.locator('svg[data-role="orbit"]')
     home = read(widget)["svg"]
-    svg.scroll_into_view_if_needed()
+    # hover() waits until the centre hits the figure: just after a scroll, the block can still be
+    # skipped by content-visibility, and a press there lands on the widget's box instead.
+    svg.hover()
     box = svg.bounding_box()
-    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
     page.mouse.down()
     page.mouse.move(box["x"] + box["width"] / 2 + 60, box["y"] + box["height"] / 2 + 20, steps=5)
     page.mouse.up()

@@ -23,7 +23,7 @@ WebAssembly.instantiateStreaming = async (source, imports) => {
 // say, or a wheel whose integrity check fails): report the first failed download at once,
 // naming the file.
 const realFetch = self.fetch.bind(self);
-const fileName = (url) => String(url).split("/").pop();
+const fileName = (url) => url.split("/").pop();
 // A boot that failed is over: the worker stops at once, so that Pyodide, carrying on with a
 // missing file, cannot throw stray errors afterwards. The page starts a new worker to retry.
 function bootFailed(detail) {
@@ -31,17 +31,18 @@ function bootFailed(detail) {
   self.close();
 }
 self.fetch = async (input, init) => {
-  if (String(input.url || input) === CORE_URL && (await pageCompiledCore)) return new Response(null);
+  const url = String(input.url || input);
+  if (url === CORE_URL && (await pageCompiledCore)) return new Response(null);
   let response;
   try {
     response = await realFetch(input, init);
   } catch (err) {
     const why = init && init.integrity ? "integrity check or download failed" : "download failed";
-    if (!pyodide) bootFailed(`${fileName(input.url || input)}: ${why}`);
+    if (!pyodide) bootFailed(`${fileName(url)}: ${why}`);
     throw err;
   }
   if (!response.ok && !pyodide) {
-    bootFailed(`HTTP ${response.status} for ${fileName(response.url || input)}`);
+    bootFailed(`HTTP ${response.status} for ${fileName(response.url || url)}`);
   }
   return response;
 };

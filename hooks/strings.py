@@ -47,6 +47,7 @@ STRINGS = {
         "link-manual": "无法写入剪贴板，请手动复制这个链接：",
         "python": "Python 代码（numpy + scipy）",
         "python-hint": "作为脚本运行，它会算出上面显示的矩阵，用的是当前未经舍入的数值。",
+        "copy-code": "复制代码",
     },
     "en": {
         "status-static": "Static preview: the numbers on this page were computed by numpy at build time. Enable JavaScript to interact.",
@@ -94,6 +95,7 @@ STRINGS = {
         "link-manual": "The clipboard is not available; copy this link by hand:",
         "python": "Python (numpy + scipy)",
         "python-hint": "Run as a script, it computes the matrices shown above, from the current values, unrounded.",
+        "copy-code": "Copy the code",
     },
 }
 

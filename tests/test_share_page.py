@@ -171,7 +171,10 @@ def test_keyboard_reaches_copy_link_and_the_python_disclosure(context, site, lan
     assert widget.locator('code[data-code="python"]').is_hidden()
     page.keyboard.press("Enter")
     assert widget.locator('code[data-code="python"]').is_visible()
-    tab_to("details.gl-python button.md-code__button")  # Material's copy button, beside the code
+    # Material's copy button, beside the code; no snippet is a `pre > code`, which Material would
+    # size at load, laying out every widget that holds one (macros.html)
+    assert page.locator(".gl-python pre > code").count() == 0
+    tab_to("details.gl-python button.md-code__button")
     page.keyboard.press("Enter")
     code = widget.locator('code[data-code="python"]').text_content().rstrip("\n")  # as Material copies it
     for _ in range(50):  # the clipboard is written asynchronously; poll it, no sleep
@@ -201,7 +204,9 @@ def test_without_javascript_the_snippet_is_prerendered_and_copy_link_is_hidden(b
         widget = page.locator(WIDGET)
         assert widget.get_attribute("data-state") == "static"
         assert widget.locator('[data-role="copy-link"]').is_hidden()  # it could do nothing here
-        assert widget.locator('code[data-code="python"]').count() == 1
+        widget.locator("details.gl-python > summary").click()
+        assert widget.locator('code[data-code="python"]').is_visible()
+        assert widget.locator(".gl-code .md-code__button").is_hidden()  # nor could copying the code
         ns = run_snippet(widget)
         assert np.abs(ns["E"] - oracle(START)["E"]).max() <= 1e-12
     finally:

@@ -47,6 +47,7 @@
     const copyLink = root.querySelector('[data-role="copy-link"]');
     const linkNote = root.querySelector('[data-role="link-note"]');
     copyLink.hidden = false; // without this script it could do nothing, so the page hides it
+    for (const nav of root.querySelectorAll(".gl-code > .md-code__nav")) nav.hidden = false; // the same for copying the code
     copyLink.addEventListener("click", async () => {
       const url = new URL(location.href);
       url.hash = root.id;

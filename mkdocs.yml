@@ -6,6 +6,7 @@ use_directory_urls: true
 
 theme:
   name: material
+  custom_dir: overrides  # 404.html in both languages
   language: zh
   font: false  # no fonts from elsewhere: the system fonts are used
   features:

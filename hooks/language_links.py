@@ -20,3 +20,9 @@ def relative(target: str, page_url: str) -> str:
 def on_post_page(output, page, config):
     output = HEAD_ALTERNATE.sub("", output)
     return SWITCHER_LINK.sub(lambda m: m.group(1) + relative(m.group(2), page.url) + m.group(3), output)
+
+
+def on_post_template(output, template_name, config):
+    # 404.html is served at every missing address, so its links stay root-absolute; its alternates
+    # go, as on the pages.
+    return HEAD_ALTERNATE.sub("", output) if template_name == "404.html" else output

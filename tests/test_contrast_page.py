@@ -87,3 +87,20 @@ def test_locked_rings_differ_from_the_x_ring_in_hue_and_width(site, page, lang, 
     apart = abs(hue(locked) - hue(x)) % 360
     assert min(apart, 360 - apart) >= 60, (locked, x)  # another hue, not a shade of the same red
     assert locked_width >= 1.5 * x_width
+
+
+@pytest.mark.parametrize("lang", ARTICLE)
+def test_the_snippets_copy_button_can_be_seen_at_rest_hovered_and_focused(site, page, lang, scheme):
+    open_article(site, page, lang, scheme)
+    snippet = page.locator(".gl-widget details.gl-python").first
+    snippet.locator("summary").click()
+    button = snippet.locator(".md-code__button")
+    # Its icon is painted in its text colour (a mask over currentcolor).
+    assert contrast(button) >= GRAPHIC, "at rest"
+    button.hover()
+    assert contrast(button) >= GRAPHIC, "hovered"
+    page.mouse.move(0, 0)
+    snippet.locator("summary").focus()
+    page.keyboard.press("Tab")
+    assert page.evaluate("() => document.activeElement.matches('.md-code__button')")
+    assert contrast(button) >= GRAPHIC, "focused"

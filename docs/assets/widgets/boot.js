@@ -2,12 +2,15 @@
 // checks, decompression, the snapshot, and a fallback to Pyodide's own files for each. The
 // files are made by scripts/make_boot_assets.mjs; hooks/vendor_assets.py records in boot.json
 // the sha256 of each one's bytes as used (after decompression), and a file is used only if it
-// matches: otherwise Python boots from Pyodide's upstream file, more slowly.
+// matches: otherwise Python boots from Pyodide's upstream file, more slowly. Files that checked
+// out are kept inflated in Cache Storage for the next visit (the boot cache, below).
 const indexURL = new URL("../pyodide/", self.location).href;
 const widgetsURL = new URL("widgets.zip", self.location).href;
 const SITE_PACKAGES = "/lib/python3.12/site-packages";
 const CORE_URL = `${indexURL}pyodide.asm.wasm`;
 const STDLIB_URL = `${indexURL}python_stdlib.zip`;
+const CORE_GZ = "pyodide.asm.wasm.gz";
+const SNAPSHOT_GZ = "snapshot.bin.gz";
 const realFetch = self.fetch.bind(self);
 const fileName = (url) => url.split("/").pop();
 
@@ -49,33 +52,133 @@ async function collect(stream) {
   return new Uint8Array(await new Response(stream).arrayBuffer());
 }
 
-// A build-time gzipped file's bytes if they are the ones boot.json names, else null.
-async function checkedFile(name) {
+// --- the boot cache: what a boot downloaded and checked, kept inflated for the next visit -------
+
+// Cache Storage exists only in a secure context (https, localhost): elsewhere every visit
+// downloads. Each file is kept under a URL that holds boot.json's hash for it, so that a new
+// build's file is never mistaken for the old one.
+const bootCache = self.caches ? caches.open("gimbal-boot").catch(() => null) : Promise.resolve(null);
+const storedURL = (name, hash) => `${indexURL}${name.replace(/\.gz$/, "")}?sha256=${hash}`;
+const downloaded = new Map(); // name -> inflated bytes that checked out, to keep after the boot
+
+// The boot cache's copy of a file as boot.json names it now, or null; copies of other builds'
+// files are dropped. On a first visit this only costs an empty lookup before the download.
+async function storedResponse(name) {
   try {
-    const [response, want] = await Promise.all([realFetch(indexURL + name), expectedHash(name)]);
-    if (!response.ok || !want) return null;
-    const bytes = await collect(await gunzipped(response));
-    return (await sha256(bytes)) === want ? bytes : null;
+    const cache = await bootCache;
+    const copies = cache ? await cache.keys(storedURL(name, ""), { ignoreSearch: true }) : [];
+    if (!copies.length) return null;
+    const wanted = storedURL(name, await expectedHash(name));
+    await Promise.all(copies.filter((r) => r.url !== wanted).map((r) => cache.delete(r)));
+    return (await cache.match(wanted)) || null;
   } catch {
     return null;
   }
 }
 
-// --- accelerators: each replaces one of Pyodide's own steps, or returns null --------------------
-
-// Python's core, compiled while it is still being inflated (a stream of the decoded bytes, under
-// the wasm MIME type whatever the host sent), and hash-checked on those same bytes meanwhile.
-async function compiledCore() {
+// A damaged copy (its bytes no longer hash to boot.json's) is dropped: the file is downloaded
+// again, and kept again after the boot.
+async function dropStored(name) {
   try {
-    const [response, want] = await Promise.all([realFetch(`${CORE_URL}.gz`), expectedHash("pyodide.asm.wasm.gz")]);
+    await (await bootCache).delete(storedURL(name, await expectedHash(name)));
+  } catch {
+    // storage refused: the next boot's put replaces the copy
+  }
+}
+
+// A file's bytes from the boot cache if they still hash to boot.json's, else null.
+async function storedFile(name) {
+  const response = await storedResponse(name);
+  if (!response) return null;
+  try {
+    const bytes = new Uint8Array(await response.arrayBuffer());
+    if ((await sha256(bytes)) === (await expectedHash(name))) return bytes;
+  } catch {
+    // unreadable: dropped below like a damaged one
+  }
+  await dropStored(name);
+  return null;
+}
+
+// After a boot: each file it downloaded and checked, kept for the next visit (the core under the
+// wasm MIME type, for compileStreaming), and any copy of a file no longer in boot.json dropped.
+// Storage that is full or refused only means the next visit downloads again.
+async function keepForNextVisit() {
+  const cache = await bootCache;
+  try {
+    if (!cache || !downloaded.size) return;
+    const hashes = await bootHashes;
+    const current = new Set(Object.entries(hashes).map(([name, hash]) => storedURL(name, hash)));
+    await Promise.all((await cache.keys()).filter((r) => !current.has(r.url)).map((r) => cache.delete(r)));
+    for (const [name, bytes] of downloaded) {
+      const type = name === CORE_GZ ? "application/wasm" : "application/octet-stream";
+      await cache.put(storedURL(name, hashes[name]), new Response(bytes, { headers: { "content-type": type } }));
+    }
+  } catch {
+    // quota exceeded or storage refused: the reader loses nothing but the next visit's head start
+  } finally {
+    downloaded.clear();
+  }
+}
+
+// --- downloads: each file from the boot cache, else from the host ------------------------------
+
+// A build-time gzipped file's bytes from the host if they are the ones boot.json names, else null.
+async function downloadedFile(name) {
+  try {
+    const [response, want] = await Promise.all([realFetch(indexURL + name), expectedHash(name)]);
     if (!response.ok || !want) return null;
-    const [toCompile, toHash] = (await gunzipped(response)).tee();
-    const wasm = new Response(toCompile, { headers: { "content-type": "application/wasm" } });
-    const [module, hash] = await Promise.all([WebAssembly.compileStreaming(wasm), collect(toHash).then(sha256)]);
-    return hash === want ? module : null;
+    const bytes = await collect(await gunzipped(response));
+    if ((await sha256(bytes)) !== want) return null;
+    downloaded.set(name, bytes);
+    return bytes;
   } catch {
     return null;
   }
+}
+
+async function checkedFile(name) {
+  return (await storedFile(name)) || downloadedFile(name);
+}
+
+// --- accelerators: each replaces one of Pyodide's own steps, or returns null --------------------
+
+// Python's core from the boot cache, compiled by compileStreaming from the Cache Storage response
+// itself (under its own URL and the wasm MIME type) while its bytes are hashed; a damaged copy is
+// dropped, and the core is then downloaded.
+async function storedCore() {
+  const response = await storedResponse(CORE_GZ);
+  if (!response) return null;
+  try {
+    const [module, hash] = await Promise.all([
+      WebAssembly.compileStreaming(response.clone()), response.arrayBuffer().then(sha256)]);
+    if (hash === (await expectedHash(CORE_GZ))) return module;
+  } catch {
+    // not wasm at all: dropped below
+  }
+  await dropStored(CORE_GZ);
+  return null;
+}
+
+// Python's core from the host, compiled while it is still being inflated (a stream of the decoded
+// bytes, under the wasm MIME type whatever the host sent), and hash-checked on those same bytes.
+async function downloadedCore() {
+  try {
+    const [response, want] = await Promise.all([realFetch(`${CORE_URL}.gz`), expectedHash(CORE_GZ)]);
+    if (!response.ok || !want) return null;
+    const [toCompile, toHash] = (await gunzipped(response)).tee();
+    const wasm = new Response(toCompile, { headers: { "content-type": "application/wasm" } });
+    const [module, bytes] = await Promise.all([WebAssembly.compileStreaming(wasm), collect(toHash)]);
+    if ((await sha256(bytes)) !== want) return null;
+    downloaded.set(CORE_GZ, bytes);
+    return module;
+  } catch {
+    return null;
+  }
+}
+
+async function compiledCore() {
+  return (await storedCore()) || downloadedCore();
 }
 
 // Pyodide's glue script, evaluated from its inflated bytes (loadPyodide then skips its own copy).
@@ -103,6 +206,12 @@ function snapshotPays() {
   if (!glue.transferSize) return true; // from the HTTP cache
   const seconds = Math.max(glue.responseEnd - glue.responseStart, 1) / 1000;
   return (glue.encodedBodySize * 8) / seconds / 1e6 > SNAPSHOT_PAYS_ABOVE_MBIT;
+}
+
+// The snapshot from the boot cache whenever it is there (local bytes: restoring then beats
+// initialising on any link), else downloaded only when it pays.
+async function snapshotFile() {
+  return (await storedFile(SNAPSHOT_GZ)) || (snapshotPays() ? downloadedFile(SNAPSHOT_GZ) : null);
 }
 
 // The snapshot as Pyodide wrote it, from the file without its all-zero pages (the layout is
@@ -208,12 +317,14 @@ async function fetchBytes(url) {
 // Python restored from the snapshot (several times faster than initialising it) when it came and
 // checks out, and only on the trimmed standard library it was made with; otherwise initialised.
 // If the boot from it fails, Python boots once more the ordinary way, which reports the error.
-async function loadPython(snapshotFile, stdlib) {
-  if (snapshotFile && (await stdlib)) {
+async function loadPython(snapshot, stdlib) {
+  if (snapshot && (await stdlib)) {
     try {
-      return await loadPyodide({ indexURL, _loadSnapshot: withZeroPages(snapshotFile) });
+      return await loadPyodide({ indexURL, _loadSnapshot: withZeroPages(snapshot) });
     } catch {
-      // fall through to the ordinary boot
+      // the ordinary boot follows, and a snapshot that failed is not kept for the next visit
+      downloaded.delete(SNAPSHOT_GZ);
+      await dropStored(SNAPSHOT_GZ);
     }
   }
   return loadPyodide({ indexURL });
@@ -231,12 +342,13 @@ async function bootPython() {
   const archive = afterCore.then(() => fetchBytes(widgetsURL));
   importScripts(`${indexURL}pyodide.js`);
   const python = importCoreScript()
-    .then(() => snapshotPays() && checkedFile("snapshot.bin.gz"))
+    .then(snapshotFile)
     .then((snapshot) => loadPython(snapshot, stdlib));
   const [py, files, zip] = await Promise.all([python, numpyFiles, archive]);
   await installNumpy(py, files);
   py.unpackArchive(zip, "zip");
   const api = py.pyimport("widgets.api");
   booted();
+  keepForNextVisit(); // after the boot, off its critical path
   return { py, api };
 }

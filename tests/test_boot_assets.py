@@ -36,3 +36,15 @@ def test_every_module_the_widgets_import_is_in_the_trace_the_site_was_trimmed_to
     assert not missing, (f"the widgets import {missing}, which the site's trimmed Python leaves out: "
                          "run `make build` (scripts/make_boot_assets.mjs traces the imports again)")
     assert {"encodings", "zipfile", "widgets.api", "widgets.url_state"} <= traced  # the trace saw start-up, the loader and the widgets
+
+
+def test_the_boot_files_are_smaller_than_gzip_9_would_make_them():
+    # zopfli (scripts/fetch_pyodide.py) writes gzip that any inflater reads, in fewer bytes than
+    # the best level of zlib's own deflate; the two smaller files stand for all five.
+    import gzip
+    import zlib
+
+    for name in ("pyodide.asm.js.gz", "python_stdlib-site.zip.gz"):
+        packed = (ROOT / "vendor" / "pyodide" / name).read_bytes()
+        content = zlib.decompress(packed, wbits=31)  # a gzip member, read by zlib, not by zopfli
+        assert len(packed) < len(gzip.compress(content, 9)), name

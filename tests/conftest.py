@@ -17,6 +17,21 @@ from hypothesis import settings
 # A loaded 2-core machine makes timings meaningless; a fixed seed keeps CI reproducible.
 settings.register_profile("project", deadline=None, derandomize=True)
 settings.load_profile("project")
+# mutmut runs the tests once per mutant (thousands of times) and sets MUTANT_UNDER_TEST in every
+# process it starts; there each property test tries at most this many examples (see tests/README.md).
+MUTATION_EXAMPLES = 10
+UNDER_MUTMUT = "MUTANT_UNDER_TEST" in os.environ
+
+
+def pytest_collection_modifyitems(items):
+    # A test's own @settings(max_examples=N) overrides any profile, so the cap is put on each test.
+    if not UNDER_MUTMUT:
+        return
+    for item in items:
+        test = getattr(getattr(item, "obj", None), "__func__", getattr(item, "obj", None))
+        own = getattr(test, "_hypothesis_internal_use_settings", None)
+        if own is not None and own.max_examples > MUTATION_EXAMPLES:
+            test._hypothesis_internal_use_settings = settings(own, max_examples=MUTATION_EXAMPLES)
 
 ROOT = Path(__file__).resolve().parent.parent
 # Flags for Debian's Chromium on a machine with no network (see design notes).

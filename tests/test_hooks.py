@@ -72,17 +72,29 @@ def test_two_widgets_on_a_page_get_distinct_ids():
     assert len(ids) == len(set(ids)) > 0
 
 
-@pytest.mark.parametrize("code, needle", [
-    ("<!-- md:widget no-such-widget a1=1 -->", "unknown widget 'no-such-widget'"),
-    ("<!-- md:widget frame-explorer zoom=2 -->", "unknown-param zoom"),
-    ("<!-- md:widget frame-explorer a1=200 -->", "out-of-range a1"),
-    ("<!-- md:widget frame-explorer a1=abc -->", "not-a-number a1"),
-    ("<!-- md:widget frame-explorer order=xxz -->", "unknown-value order"),
+@pytest.mark.parametrize("code, message", [
+    ("<!-- md:widget no-such-widget a1=1 -->",
+     "article.zh.md: unknown widget 'no-such-widget' in '<!-- md:widget no-such-widget a1=1 -->'"),
+    ("<!-- md:widget frame-explorer zoom=2 -->", "article.zh.md: widget 'frame-explorer': unknown-param zoom='2'"),
+    ("<!-- md:widget frame-explorer a1=200 -->", "article.zh.md: widget 'frame-explorer': out-of-range a1=200.0"),
+    ("<!-- md:widget frame-explorer a1=abc -->", "article.zh.md: widget 'frame-explorer': not-a-number a1='abc'"),
+    ("<!-- md:widget frame-explorer order=xxz -->",
+     "article.zh.md: widget 'frame-explorer': unknown-value order='xxz'"),
+    # Only the first `=` parts a pair: the rest belongs to the value.
+    ("<!-- md:widget frame-explorer a1=1=2 -->", "article.zh.md: widget 'frame-explorer': not-a-number a1='1=2'"),
 ])
-def test_bad_shortcodes_fail_the_build_loudly(code, needle):
-    with pytest.raises(PluginError, match=re.escape(needle)) as err:
+def test_bad_shortcodes_fail_the_build_naming_the_page_and_what_is_wrong(code, message):
+    with pytest.raises(PluginError) as err:
         expand(code)
-    assert "article.zh.md" in str(err.value)
+    assert str(err.value) == message
+
+
+@pytest.mark.parametrize("markdown", [
+    "# Title\n\nText that names md:widget in prose.\n\n<!-- a note for authors -->\n",
+    f"Before.\n\n{SHORTCODE}\n\nAfter.\n",
+])
+def test_markdown_without_a_malformed_shortcode_passes_unchanged(markdown):
+    assert widget_shortcodes.on_page_markdown(markdown, page(), None, None) == markdown
 
 
 def test_malformed_shortcode_fails_instead_of_vanishing():
@@ -194,8 +206,9 @@ def test_an_id_given_in_the_shortcode_is_not_a_widget_parameter_and_names_the_wi
     ('<h2 id="lock">Lock</h2>\n<!-- md:widget frame-explorer id=lock -->', "id 'lock' is already used"),
 ])
 def test_a_malformed_or_repeated_widget_id_fails_the_build(code, needle):
-    with pytest.raises(PluginError, match=re.escape(needle)):
+    with pytest.raises(PluginError, match=re.escape(needle)) as err:
         expand(code)
+    assert str(err.value).startswith("article.zh.md: widget ")
 
 
 def widget_ids(html: str) -> list:
@@ -237,10 +250,13 @@ def test_the_search_dialog_is_named_in_the_pages_language(lang, label):
     assert out == f"<body>{named}{SEARCH}</body>"  # the dialog is named once, the first
 
 
-def test_a_page_without_a_locale_takes_the_themes_language():
-    untagged = SimpleNamespace(file=SimpleNamespace(locale=None))
-    out = material_a11y.on_post_page(SEARCH, untagged, SimpleNamespace(theme={"language": "en"}))
-    assert 'aria-label="Search"' in out
+# mkdocs-static-i18n may tag a file with `locale = None`, and a file it never saw has no `locale` at all.
+@pytest.mark.parametrize("file", [SimpleNamespace(locale=None, src_uri="a.md"), SimpleNamespace(src_uri="a.md")])
+def test_a_page_without_a_locale_takes_the_themes_language(file):
+    untagged, english = SimpleNamespace(file=file), SimpleNamespace(theme={"language": "en"})
+    assert 'aria-label="Search"' in material_a11y.on_post_page(SEARCH, untagged, english)
+    html = widget_shortcodes.on_page_content(SHORTCODE, untagged, english, None)
+    assert "Rotation order" in html and "旋转顺序" not in html
 
 
 def test_the_csp_allows_exactly_the_pages_inline_scripts_by_their_sha256():
@@ -263,6 +279,25 @@ def test_the_csp_allows_exactly_the_pages_inline_scripts_by_their_sha256():
 def test_a_page_with_no_inline_script_allows_none():
     out = csp.on_post_page("<head></head>", page(), None)
     assert "script-src 'self' 'wasm-unsafe-eval' ;" in out and "sha256" not in out
+
+
+def test_the_policy_goes_into_the_first_head_only():
+    # A later "<head>" (here in an inline script's text) is the page's content, not a second head.
+    html = "<html><head></head><body><script>const t = '<head>';</script></body></html>"
+    out = csp.on_post_page(html, page(), None)
+    assert out.count("Content-Security-Policy") == 1 and out.startswith("<html><head>\n    <meta http-equiv=")
+    assert out.endswith("</head><body><script>const t = '<head>';</script></body></html>")
+
+
+def test_the_404_template_gets_the_policy_and_the_sitemap_is_left_alone():
+    html = "<html><head></head><body><script>history.back()</script></body></html>"
+    out = csp.on_post_template(html, "404.html", None)
+    digest = "'sha256-" + base64.b64encode(hashlib.sha256(b"history.back()").digest()).decode() + "'"
+    assert f"script-src 'self' 'wasm-unsafe-eval' {digest};" in out
+    assert out == html.replace("<head>", "<head>\n    " + re.search(r"<meta [^>]*>", out).group(0), 1)
+    sitemap = '<?xml version="1.0"?><urlset><url><loc>https://example.org/<head></loc></url></urlset>'
+    assert csp.on_post_template(sitemap, "sitemap.xml", None) == sitemap
+    assert csp.on_post_template(sitemap, "sitemap.xml.gz", None) == sitemap
 
 
 SWITCHER = '<a href="{}" hreflang="{}" class="md-select__link">'
@@ -297,3 +332,10 @@ def test_the_worker_starts_early_only_on_pages_with_a_widget():
     assert head.endswith('<script src="../../assets/widgets/state.js" defer></script>'
                          '<script src="../../assets/widgets/runtime.js" async></script>')
     assert out.count("<script") == 3
+
+
+def test_the_scripts_follow_the_first_charset_only():
+    # A second charset tag (say in an embedded example's text) is content: the scripts load once.
+    html = '<head><meta charset="utf-8"></head><body><div data-widget="x"></div><meta charset="utf-8"></body>'
+    out = widget_shortcodes.on_post_page(html, SimpleNamespace(url="article/"), None)
+    assert out.count("<script") == 3 and out.endswith('<div data-widget="x"></div><meta charset="utf-8"></body>')

@@ -1,0 +1,96 @@
+"""hooks/vendor_assets after a build into a temporary site: every vendored file arrives unchanged,
+once, at the site's root, and the files the worker checks say what it will find."""
+import gzip
+import hashlib
+import json
+import zipfile
+from pathlib import Path
+from types import SimpleNamespace
+
+import pytest
+
+from hooks import vendor_assets
+from tests.conftest import ROOT
+
+PYODIDE = ROOT / "vendor" / "pyodide"
+KATEX = ROOT / "node_modules" / "katex"
+# The files the worker may load (docs/assets/widgets/boot.js), by the names it asks for.
+CORE = ["pyodide.js", "pyodide.asm.js", "pyodide.asm.wasm", "python_stdlib.zip"]
+GZIPPED = ["pyodide.asm.wasm.gz", "pyodide.asm.js.gz", "python_stdlib-site.zip.gz", "snapshot.bin.gz",
+           "numpy-files.gz"]
+
+
+@pytest.fixture
+def build(tmp_path, monkeypatch):
+    """Run the hook as mkdocs-static-i18n does: the root build, then each language in a subfolder."""
+    monkeypatch.setattr(vendor_assets, "_site_root", None)
+
+    def run(*site_dirs: Path):
+        for site_dir in site_dirs:
+            (site_dir / "assets" / "widgets").mkdir(parents=True)  # mkdocs has copied docs/assets/widgets/
+            config = SimpleNamespace(site_dir=str(site_dir))
+            vendor_assets.on_config(config)
+            vendor_assets.on_post_build(config)
+
+    return run
+
+
+def files_under(folder: Path) -> dict:
+    return {p.relative_to(folder).as_posix(): p.read_bytes() for p in folder.rglob("*") if p.is_file()}
+
+
+def test_the_runtime_katex_and_licences_are_copied_unchanged_into_the_sites_root(tmp_path, build):
+    site = tmp_path / "site"
+    build(site, site / "en")
+    pyodide = site / "assets" / "pyodide"
+    for name in CORE + GZIPPED:
+        assert (pyodide / name).read_bytes() == (PYODIDE / name).read_bytes(), name
+    assert (pyodide / "LICENSE.txt").read_bytes() == (ROOT / "licenses" / "pyodide-MPL-2.0.txt").read_bytes()
+    katex = site / "assets" / "katex"
+    assert files_under(katex / "fonts") == files_under(KATEX / "dist" / "fonts") != {}
+    assert (katex / "katex.min.css").read_bytes() == (KATEX / "dist" / "katex.min.css").read_bytes()
+    assert (katex / "LICENSE.txt").read_bytes() == (KATEX / "LICENSE").read_bytes()
+    # The language builds (here /en/) load the root's copy: none of their own.
+    assert not (site / "en" / "assets" / "pyodide").exists() and not (site / "en" / "assets" / "katex").exists()
+
+
+def test_the_site_lockfile_and_boot_json_name_what_the_worker_will_find(tmp_path, build):
+    site = tmp_path / "site"
+    build(site)
+    pyodide = site / "assets" / "pyodide"
+    lock = json.loads((pyodide / "pyodide-lock.json").read_text(encoding="utf-8"))
+    assert lock == json.loads((PYODIDE / "site-lock.json").read_text(encoding="utf-8"))
+    wheel = pyodide / lock["packages"]["numpy"]["file_name"]
+    assert hashlib.sha256(wheel.read_bytes()).hexdigest() == lock["packages"]["numpy"]["sha256"]
+    # What the worker checks is each accelerator after it has inflated it, not the .gz bytes.
+    boot = json.loads((pyodide / "boot.json").read_text(encoding="utf-8"))
+    assert boot == {name: hashlib.sha256(gzip.decompress((PYODIDE / name).read_bytes())).hexdigest()
+                    for name in GZIPPED}
+
+
+def test_the_widgets_zip_holds_each_module_unchanged_with_a_fixed_date(tmp_path, build):
+    site = tmp_path / "site"
+    build(site)
+    with zipfile.ZipFile(site / "assets" / "widgets" / "widgets.zip") as z:
+        infos = z.infolist()
+        assert [i.filename for i in infos] == sorted(f"widgets/{p.name}" for p in (ROOT / "widgets").glob("*.py"))
+        for info in infos:
+            assert z.read(info) == (ROOT / info.filename).read_bytes(), info.filename
+            assert info.date_time == (2024, 1, 1, 0, 0, 0) and info.compress_type == zipfile.ZIP_DEFLATED
+
+
+def test_a_new_build_elsewhere_vendors_again_there(tmp_path, build):
+    # `mkdocs serve` builds into a fresh temporary folder each time: that one is the new root.
+    first, second = tmp_path / "one", tmp_path / "two"
+    build(first, second, second / "en")
+    assert (second / "assets" / "pyodide" / "boot.json").is_file()
+    assert not (second / "en" / "assets" / "pyodide").exists()
+
+
+def test_a_build_over_the_last_one_replaces_its_files(tmp_path, build):
+    # `mkdocs build --dirty` keeps the last build's files: the hook writes over them.
+    site = tmp_path / "site"
+    build(site)
+    (site / "assets" / "pyodide" / "boot.json").write_text("{}", encoding="utf-8")
+    vendor_assets.on_post_build(SimpleNamespace(site_dir=str(site)))
+    assert set(json.loads((site / "assets" / "pyodide" / "boot.json").read_text(encoding="utf-8"))) == set(GZIPPED)

@@ -2,8 +2,11 @@
 import base64
 import hashlib
 import json
+import os
 import re
 import shutil
+import subprocess
+import sys
 from html import unescape
 from types import SimpleNamespace
 
@@ -185,6 +188,35 @@ def test_math_is_typeset_at_build_time():
     assert out.count('class="katex"') == 2 and out.count('class="katex-display"') == 1
     assert "\\(" not in out and "\\[" not in out and "katex-error" not in out
     assert "<annotation encoding=\"application/x-tex\">R_x(\\theta) &lt; 1</annotation>" in out
+
+
+def test_display_math_is_a_focusable_block_and_inline_math_a_plain_span():
+    html = '<span class="arithmatex">\\(a\\)</span><div class="arithmatex">\\[b\\]</div>'
+    out = katex_prerender.on_page_content(html, page(), None, None)
+    span, div = out.split('<div class="arithmatex"')
+    assert span.startswith('<span class="arithmatex"><span class="katex">') and "katex-display" not in span
+    # A wide formula scrolls sideways; tabindex lets the keyboard scroll it too.
+    assert div.startswith(' tabindex="0"><span class="katex-display">') and div.endswith("</div>")
+
+
+# The formulas hold Chinese (\text{...}), and KaTeX writes it back as UTF-8 whatever the locale says.
+TYPESET_IN_ASCII_LOCALE = """
+from types import SimpleNamespace
+from hooks import katex_prerender
+page = SimpleNamespace(file=SimpleNamespace(src_uri="article.zh.md"))
+print(ascii(katex_prerender.on_page_content('<span class="arithmatex">\\\\(\\\\text{\\u4e07\\u5411\\u9501}\\\\)</span>',
+                                            page, None, None)))
+"""
+
+
+def test_math_in_chinese_is_typeset_under_an_ascii_locale_too():
+    inline = '<span class="arithmatex">\\(\\text{万向锁}\\)</span>'
+    assert "万向锁</span>" in katex_prerender.on_page_content(inline, page(), None, None)
+    env = {**os.environ, "LC_ALL": "C", "PYTHONCOERCECLOCALE": "0", "PYTHONUTF8": "0"}
+    run = subprocess.run([sys.executable, "-c", TYPESET_IN_ASCII_LOCALE], cwd=ROOT, env=env, capture_output=True,
+                         text=True, encoding="utf-8")
+    assert run.returncode == 0, run.stderr
+    assert ascii("万向锁</span>")[1:-1] in run.stdout
 
 
 def test_bad_tex_fails_the_build_naming_the_formula():

@@ -26,6 +26,11 @@ def test_bad_parameters_are_refused(given, code):
     assert err.value.param == next(iter(given))
 
 
+def test_a_refusal_that_escapes_says_what_was_refused():
+    with pytest.raises(ParamError, match=r"^out-of-range: a1=200\.0$"):
+        validate(PARAMS, {"a1": 200.0})
+
+
 def test_decimal_strings_and_numbers_are_accepted():
     p = validate(PARAMS, {"a1": "-12.5", "a2": 90, "a3": "+.5", "order": "zyz"})
     assert (p["a1"], p["a2"], p["a3"], p["order"]) == (-12.5, 90.0, 0.5, "zyz")

@@ -13,6 +13,7 @@ from widgets import quaternion as quat
     [0.5, 0.0, np.sqrt(0.11), -0.8],   # x = 0: m01 = 0.8 tops m00, m11, m22 and the trace
     [0.5, -0.8, 0.0, np.sqrt(0.11)],   # y = 0: m12 = 0.8 tops them
     [0.5, np.sqrt(0.11), -0.8, 0.0],   # z = 0: m20 = 0.8 tops them
+    [0.5, 0.0, np.sqrt(0.11), 0.8],    # x = 0: m10 = 0.8 tops them (the pivot 4x² is 0 there)
 ])
 def test_from_matrix_pivots_on_the_largest_diagonal_candidate(q):
     m = Rotation.from_quat(np.roll(q, -1)).as_matrix()
@@ -27,3 +28,13 @@ def test_about_turns_each_angle_of_an_array_into_its_own_quaternion():
     expected = np.roll(Rotation.from_rotvec(angles[:, None] * axis).as_quat(), 1, axis=1)
     assert np.allclose(q, expected, atol=1e-12)
     assert np.allclose(quat.about(axis, np.pi / 3), [np.cos(np.pi / 6), *(np.sin(np.pi / 6) * axis)], atol=1e-12)
+
+
+@pytest.mark.parametrize("axis", [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.6, 0.8]])
+def test_a_half_turn_keeps_the_sign_scipy_gives_it(axis):
+    # w = 0: q and -q both have w ≥ 0; the one kept is scipy's canonical one (first non-zero part > 0).
+    # A half-turn about u is 2 u uᵀ - I (by hand: symmetric, so w is exactly 0).
+    m = 2.0 * np.outer(axis, axis) - np.eye(3)
+    q = quat.from_matrix(m)
+    assert q[0] == 0.0 and np.allclose(q[1:], axis, atol=1e-12)
+    assert np.allclose(np.roll(Rotation.from_matrix(m).as_quat(canonical=True), 1), q, atol=1e-12)

@@ -12,15 +12,19 @@ from pathlib import Path
 from urllib.parse import urlsplit
 
 import pytest
-from hypothesis import settings
+from hypothesis import Phase, settings
 
 # A loaded 2-core machine makes timings meaningless; a fixed seed keeps CI reproducible.
 settings.register_profile("project", deadline=None, derandomize=True)
-settings.load_profile("project")
 # mutmut runs the tests once per mutant (thousands of times) and sets MUTANT_UNDER_TEST in every
-# process it starts; there each property test tries at most this many examples (see tests/README.md).
+# process it starts. There each property test tries at most MUTATION_EXAMPLES examples, and one that
+# fails stops at its first failing example: shrinking it (seconds per failure) would only make a
+# caught mutant look like a hung one (see tests/README.md).
 MUTATION_EXAMPLES = 10
 UNDER_MUTMUT = "MUTANT_UNDER_TEST" in os.environ
+settings.register_profile("mutation", parent=settings.get_profile("project"), max_examples=MUTATION_EXAMPLES,
+                          phases=(Phase.explicit, Phase.reuse, Phase.generate))
+settings.load_profile("mutation" if UNDER_MUTMUT else "project")
 
 
 def pytest_collection_modifyitems(items):
@@ -32,6 +36,7 @@ def pytest_collection_modifyitems(items):
         own = getattr(test, "_hypothesis_internal_use_settings", None)
         if own is not None and own.max_examples > MUTATION_EXAMPLES:
             test._hypothesis_internal_use_settings = settings(own, max_examples=MUTATION_EXAMPLES)
+
 
 ROOT = Path(__file__).resolve().parent.parent
 # Flags for Debian's Chromium on a machine with no network (see design notes).

@@ -70,6 +70,13 @@ def test_the_snippet_uses_numpy_and_scipy_only_and_the_right_sequence_string():
             assert ("E = R1 @ R2 @ R3" if frame == "intrinsic" else "E = R3 @ R2 @ R1") in script
 
 
+@pytest.mark.parametrize("frame, zh, en", [("intrinsic", "内旋", "intrinsic"), ("extrinsic", "外旋", "extrinsic")])
+def test_the_frame_explorer_snippet_opens_with_the_order_and_frame_it_computes(frame, zh, en):
+    scripts = api.call("frame-explorer", {"order": "zyx", "frame": frame})["code"]["python"]
+    assert f"# 旋转顺序 z–y–x，{zh}；" in scripts["zh"]
+    assert f"# Order z–y–x, {en}; " in scripts["en"]
+
+
 def test_both_languages_hold_the_same_code_and_differ_only_in_comments():
     def code(script):
         """The program without its comments and docstrings."""

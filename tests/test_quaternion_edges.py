@@ -38,3 +38,16 @@ def test_a_half_turn_keeps_the_sign_scipy_gives_it(axis):
     q = quat.from_matrix(m)
     assert q[0] == 0.0 and np.allclose(q[1:], axis, atol=1e-12)
     assert np.allclose(np.roll(Rotation.from_matrix(m).as_quat(canonical=True), 1), q, atol=1e-12)
+
+
+def test_a_quaternion_with_no_rotation_is_refused_saying_why():
+    with pytest.raises(ValueError, match=r"^a quaternion of length zero is no rotation$"):
+        quat.normalise([0, 0, 0, 0])
+    for q in ([0.0, np.inf, 0.0, 0.0], [np.nan, 1.0, 0.0, 0.0]):
+        with pytest.raises(ValueError):
+            quat.normalise(q)
+
+
+def test_a_quaternion_of_whole_numbers_is_normalised_to_floats():
+    q = quat.normalise([0, 3, 0, 4])  # |q| = 5 by hand
+    assert q.dtype == np.float64 and q.tolist() == [0.0, 0.6, 0.0, 0.8]

@@ -77,6 +77,12 @@ def test_the_frame_explorer_snippet_opens_with_the_order_and_frame_it_computes(f
     assert f"# Order z–y–x, {en}; " in scripts["en"]
 
 
+@pytest.mark.parametrize("step", [0, 1, 2])
+def test_the_composition_stepper_snippet_names_its_step(step):
+    scripts = api.call("composition-stepper", {"step": step})["code"]["python"]
+    assert f"；第 {step} 步，进度 t。" in scripts["zh"] and f"; step {step}, progress t." in scripts["en"]
+
+
 def test_both_languages_hold_the_same_code_and_differ_only_in_comments():
     def code(script):
         """The program without its comments and docstrings."""

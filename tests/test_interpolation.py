@@ -1,7 +1,6 @@
 """interpolation's data against scipy: the angles interpolated linearly ('XYZ'), Slerp between
 the same keyframes, the geodesic angle, and the Euler path never turning less than it."""
 import math
-import re
 
 import numpy as np
 import pytest
@@ -9,9 +8,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation, Slerp
 
+from tests.oracles import EXTENT, PX, SIZE, path_points, to_svg
 from widgets import api
 from widgets.interpolation import PRESETS
-from widgets.projection import View
 
 NAME = "interpolation"
 deg = st.floats(-180, 180, allow_nan=False)
@@ -66,25 +65,67 @@ def test_the_plain_preset_is_close_to_the_short_way():
     assert degrees(out["text"]["turn-lin"]) < 1.05 * degrees(out["text"]["geodesic"])
 
 
-def points(d):
-    return [tuple(map(float, p)) for p in re.findall(r"[ML](-?[\d.]+),(-?[\d.]+)", d)]
+def tip_path(prefix: str, start, end, samples: int = 65) -> np.ndarray:
+    """The body's matrices along a path at evenly spaced t: the angles linearly, or Slerp."""
+    ts = np.linspace(0.0, 1.0, samples)
+    if prefix == "lin-":
+        return Rotation.from_euler("XYZ", np.add(start, ts[:, None] * np.subtract(end, start)), degrees=True).as_matrix()
+    return Slerp([0.0, 1.0], Rotation.from_euler("XYZ", [start, end], degrees=True))(ts).as_matrix()
 
 
-@pytest.mark.parametrize("prefix, name", [("lin-", "euler"), ("slerp-", "slerp")])
-def test_the_drawn_paths_run_from_the_start_tips_through_t_to_the_end_tips(prefix, name):
-    start, end = PRESETS["near-lock"]
+def runs(points: np.ndarray, keep) -> np.ndarray:
+    """The points of the segments where `keep` holds, each run of them from its first point on."""
+    out = []
+    for k, on in enumerate(keep):
+        if on:
+            out.extend([points[k]] if k == 0 or not keep[k - 1] else [])
+            out.append(points[k + 1])
+    return np.array(out).reshape(-1, 2)
+
+
+@pytest.mark.parametrize("prefix", ["lin-", "slerp-"])
+def test_each_drawn_path_is_the_tip_at_64_even_steps_solid_in_front_dashed_behind(prefix):
+    start, end = (-70.0, 87.0, -80.0), (90.0, 87.0, 90.0)
     out = call(start, end, 0.25)
-    view = View(35.0, 20.0)
-    keys = Rotation.from_euler("XYZ", [start, end], degrees=True).as_matrix()
-    now = cells(out, name)
+    matrices = tip_path(prefix, start, end)
     for i, axis in enumerate("xyz"):
-        drawn = points(out["svg"][f"{prefix}path-{axis}"]["d"]) + points(out["svg"][f"{prefix}path-{axis}-back"]["d"])
-        for m in (keys[0], keys[1]):
-            x, y, _ = view.project([m[:, i]])[0]
-            assert min(math.hypot(x - a, y - b) for a, b in drawn) < 0.011
-        # The tip at t lies on the drawn path (to the figure's 64 steps).
-        x, y, _ = view.project([now[:, i]])[0]
-        assert min(math.hypot(x - a, y - b) for a, b in drawn) < 4.0
+        tips = to_svg(matrices[:, :, i], 35.0, 20.0)
+        front = tips[:-1, 2] + tips[1:, 2] >= 0  # a segment faces the viewer when its middle does
+        for key, keep in ((f"{prefix}path-{axis}", front), (f"{prefix}path-{axis}-back", ~front)):
+            drawn, want = path_points(out["svg"][key]["d"]), runs(tips[:, :2], keep)
+            assert drawn.shape == want.shape and np.allclose(drawn, want, rtol=0, atol=PX), key
+
+
+def test_a_path_on_the_rim_of_the_sphere_is_drawn_solid():
+    # Seen from +x (az = el = 0), a turn about x keeps the y and z tips at depth 0: on the rim, not behind it.
+    out = call((0.0, 0.0, 0.0), (90.0, 0.0, 0.0), 0.5, az=0.0, el=0.0)
+    for prefix in ("lin-", "slerp-"):
+        for axis in "yz":
+            assert out["svg"][f"{prefix}path-{axis}"]["d"].count("L") == 64
+            assert out["svg"][f"{prefix}path-{axis}-back"]["d"] == ""
+
+
+def test_each_sphere_is_the_unit_sphere_drawn_at_the_figures_scale():
+    out = call((0.0, 0.0, 0.0), (0.0, 0.0, 90.0), 0.5)
+    for prefix in ("lin-", "slerp-"):
+        assert out["svg"][f"{prefix}sphere"] == {"cx": f"{SIZE / 2:.2f}", "cy": f"{SIZE / 2:.2f}",
+                                                 "r": f"{SIZE / 2 / EXTENT:.2f}"}
+
+
+def test_a_turn_about_one_axis_reads_the_same_on_both_paths():
+    # 0 → 90° about z, half way: both paths are that one turn, 45° along it.
+    text = call((0.0, 0.0, 0.0), (0.0, 0.0, 90.0), 0.5)["text"]
+    assert (text["t"], text["now-a1"], text["now-a2"], text["now-a3"]) == ("0.50", "0.00°", "0.00°", "45.00°")
+    assert text["geodesic"] == text["turn-lin"] == text["turn-slerp"] == "90.00°"
+
+
+@pytest.mark.parametrize("start, end", [((-180.0, 0.0, -180.0), (180.0, 0.0, 180.0)),
+                                        ((0.0, -90.0, 0.0), (180.0, 90.0, 180.0))])
+def test_the_euler_paths_turn_is_its_length_to_the_hundredth_of_a_degree(start, end):
+    # The length of the path of orientations, summed over 100,000 steps by scipy.
+    rotations = Rotation.from_matrix(tip_path("lin-", start, end, 100_001))
+    length = math.degrees((rotations[:-1].inv() * rotations[1:]).magnitude().sum())
+    assert abs(degrees(call(start, end, 0.5)["text"]["turn-lin"]) - length) <= 0.005 + 1e-9
 
 
 def test_t_out_of_range_and_non_numbers_are_refused():

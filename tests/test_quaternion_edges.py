@@ -2,7 +2,7 @@
 whose largest candidate pivot is an off-diagonal entry, and `about` over an array of angles."""
 import numpy as np
 import pytest
-from scipy.spatial.transform import Rotation
+from scipy.spatial.transform import Rotation, Slerp
 
 from widgets import quaternion as quat
 
@@ -51,3 +51,13 @@ def test_a_quaternion_with_no_rotation_is_refused_saying_why():
 def test_a_quaternion_of_whole_numbers_is_normalised_to_floats():
     q = quat.normalise([0, 3, 0, 4])  # |q| = 5 by hand
     assert q.dtype == np.float64 and q.tolist() == [0.0, 0.6, 0.0, 0.8]
+
+
+def test_slerp_between_quaternions_at_right_angles_keeps_the_arc_to_q_as_scipy_does():
+    # p · q = 0: the identity and a half-turn about x. Both arcs are as long; scipy's Slerp (and ours)
+    # takes the one to q as given, so half way is a quarter turn about +x, not about −x.
+    half_turn = [0.0, 1.0, 0.0, 0.0]
+    ours = quat.slerp(quat.IDENTITY, half_turn, 0.5)
+    theirs = Slerp([0.0, 1.0], Rotation.from_quat([[0, 0, 0, 1], [1, 0, 0, 0]]))([0.5]).as_quat()[0]
+    assert np.allclose(ours, np.roll(theirs, 1), atol=1e-12)
+    assert np.allclose(ours, [np.sqrt(0.5), np.sqrt(0.5), 0.0, 0.0], atol=1e-12)

@@ -77,6 +77,16 @@ def test_the_frame_explorer_snippet_opens_with_the_order_and_frame_it_computes(f
     assert f"# Order z–y–x, {en}; " in scripts["en"]
 
 
+@pytest.mark.parametrize("frame, zh, en", [("intrinsic", "内旋", "intrinsic"), ("extrinsic", "外旋", "extrinsic")])
+def test_the_euler_recovery_snippet_says_what_it_recovers_and_defines_no_rotation_helper(frame, zh, en):
+    scripts = api.call("euler-recovery", {"order": "zxz", "frame": frame})["code"]["python"]
+    assert f"# 由四元数求欧拉角：顺序 z–x–z，{zh}。" in scripts["zh"]
+    assert f"# Euler angles from a quaternion: order z–x–z, {en}. " in scripts["en"]
+    assert "# 页面上的四元数分量，未经舍入。" in scripts["zh"]
+    assert "# The quaternion's components on the page, unrounded." in scripts["en"]
+    assert all("def " not in script for script in scripts.values()), "scipy does it all: no R() to define"
+
+
 @pytest.mark.parametrize("step", [0, 1, 2])
 def test_the_composition_stepper_snippet_names_its_step(step):
     scripts = api.call("composition-stepper", {"step": step})["code"]["python"]

@@ -183,6 +183,11 @@ def test_bad_parameters_are_refused(given_params, code):
     assert out["error"]["param"] == next(iter(given_params))
 
 
+def test_a_step_between_two_steps_is_refused_showing_the_value_typed():
+    assert api.call(NAME, {"figure": "3", "step": "1.5"}) == {
+        "error": {"code": "not-a-whole-number", "param": "step", "value": "1.5"}}
+
+
 @settings(max_examples=40, deadline=None)
 @given(fig=st.sampled_from(sorted(FIGURES)), step=st.integers(0, 2), t=fraction, cam=camera)
 def test_everything_shown_is_a_string_and_never_nan(fig, step, t, cam):

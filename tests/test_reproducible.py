@@ -50,6 +50,27 @@ def test_sin_cos_are_within_two_ulps_of_the_exact_value(d):
         assert abs(got - want) <= max(2 * np.spacing(abs(want)), 1e-55)
 
 
+def cos_of(x: float) -> float:
+    """cos of the float x (radians) by its series in 40-digit decimals, rounded once to a float."""
+    with localcontext() as ctx:
+        ctx.prec = 40
+        x, c, term = Decimal(x), Decimal(0), Decimal(1)
+        for n in range(0, 60, 2):
+            c += term if n % 4 == 0 else -term
+            term = term * x * x / ((n + 1) * (n + 2))
+        return float(c)
+
+
+def test_the_cosine_is_correctly_rounded_for_all_but_a_few_arguments():
+    # Within ±45° no quadrant is folded in: the kernel gets x = d·π/180 as written here. fdlibm's
+    # kernel computes 1 − z/2 and carries that subtraction's rounding error, so it returns the
+    # nearest float to cos x for about 95% of arguments (82 misses in these 1,801); without the
+    # carried error it misses three times as often, though still within one ulp.
+    angles = np.linspace(-45.0, 45.0, 1801)
+    misses = sum(sin_cos_deg(d)[1] != cos_of(d * (np.pi / 180)) for d in angles)
+    assert misses <= 0.07 * len(angles)
+
+
 @settings(deadline=None)
 @given(d=st.floats(-1e4, 1e4, allow_nan=False))
 def test_sin_cos_agree_with_numpy_for_any_angle(d):

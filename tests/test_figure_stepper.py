@@ -292,3 +292,12 @@ def test_markup_holds_every_live_element_prerendered(fig, lang):
         assert html.count("data-nudge=") == 2
     else:
         assert "data-animate" not in html and 'name="step"' not in html
+
+
+def test_the_sense_arrow_about_an_axis_pointing_straight_up_circles_it_from_screen_right():
+    # Figure 6 turns about world z; at el = 0 z points straight up the screen, and a circle about it is
+    # seen edge on: a horizontal line, which starts at its right end (no "up" to start from).
+    d = call("6", 1, 1.0, 35.0, 0.0)["svg"]["rot-arc"]["d"]
+    pts = path_points(d)
+    assert np.ptp(pts[:, 1]) <= 2 * PX and np.ptp(pts[:, 0]) > 10.0
+    assert pts[0, 0] == pts[:, 0].max()

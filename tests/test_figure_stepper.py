@@ -301,3 +301,23 @@ def test_the_sense_arrow_about_an_axis_pointing_straight_up_circles_it_from_scre
     pts = path_points(d)
     assert np.ptp(pts[:, 1]) <= 2 * PX and np.ptp(pts[:, 0]) > 10.0
     assert pts[0, 0] == pts[:, 0].max()
+
+
+def test_at_step_1_the_ghost_is_the_unrotated_frame():
+    out = call("3", 1)
+    for i, axis in enumerate("xyz"):
+        assert ends(out["svg"][f"ghost-{axis}"]) == pytest.approx(segment_of(np.zeros(3), np.eye(3)[:, i], 35.0, 20.0), abs=PX)
+        assert out["svg"][f"ghost-{axis}"]["visibility"] == "visible"
+
+
+def test_the_lock_label_sits_under_the_world_x_label_and_grows_toward_the_centre():
+    sides = set()
+    for az in (35.0, -35.0, -120.0, 150.0):
+        label = call("5", 2, 1.0, az, 20.0)["svg"]["lock-label"]
+        # 16 px below where the world x label (at 1.36 along +x) is drawn, growing inward from there.
+        x, y, _ = to_svg([[1.36, 0.0, 0.0]], az, 20.0)[0]
+        assert (label["x"], label["y"]) == (f"{x:.2f}", f"{y + 16.0:.2f}")
+        grows = "right" if x < 160.0 else "left"
+        assert label["class"] == f"gl-locked-label gl-grow-{grows}"
+        sides.add(grows)
+    assert sides == {"left", "right"}

@@ -119,3 +119,30 @@ def test_the_defaults_are_the_three_ring_lock_with_the_fourth_ring_free():
     e4 = turns("xyzx", [30.0, 90.0, 20.0, 40.0])
     assert np.abs(np.array([float(c) for c in out["matrices"]["E4"]]).reshape(3, 3) - e4).max() <= 0.5e-4 + TOL
     assert out["matrices"]["E4"] == out["matrices"]["collapsed"]  # Rx(50°) Ry(90°) Rx(40°)
+
+
+def angular_velocities(angles_deg) -> np.ndarray:
+    """Each ring's axis in the world: the body's angular velocity per unit rate of its angle, by
+    differencing scipy's matrices (x, y′, z″, x‴ turns about moved axes)."""
+    m, h = turns("xyzx", angles_deg), 1e-6
+    columns = []
+    for k in range(4):
+        step = np.array(angles_deg, dtype=float)
+        step[k] += np.degrees(h)
+        columns.append(Rotation.from_matrix(turns("xyzx", step) @ m.T).as_rotvec() / h)
+    return np.column_stack(columns)
+
+
+@pytest.mark.parametrize("angles", [(30.0, 60.0, 20.0, 40.0), (10.0, -75.0, 50.0, -20.0), (0.0, 90.0, 20.0, 40.0)])
+def test_the_three_singular_values_shown_are_those_of_the_rings_axes(angles):
+    out = four(*angles)
+    want = np.linalg.svd(angular_velocities(angles), compute_uv=False)
+    shown = [float(out["text"][f"sv{k}"]) for k in (1, 2, 3)]
+    assert np.allclose(shown, want, atol=5e-5 + 1e-5)
+    assert out["attrs"] == {f"sv{k}-meter": {"value": out["text"][f"sv{k}"]} for k in (1, 2, 3)}
+
+
+@pytest.mark.parametrize("theta, sign", [(90.0, "+"), (-90.0, "\u2212"), (89.0, "+"), (-89.0, "\u2212")])
+def test_the_collapsed_form_adds_beta_at_plus_90_and_subtracts_it_at_minus_90(theta, sign):
+    # E(α, ±90°, β, γ) = Rx(α ± β) Ry(±90°) Rx(γ): the sign between α and β is θ's.
+    assert four(30.0, theta, 20.0, 40.0)["text"]["sign"] == sign

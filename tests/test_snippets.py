@@ -87,6 +87,16 @@ def test_the_euler_recovery_snippet_says_what_it_recovers_and_defines_no_rotatio
     assert all("def " not in script for script in scripts.values()), "scipy does it all: no R() to define"
 
 
+@pytest.mark.parametrize("theta, beta, notes", [
+    (89.0, 20.0, ["The slider reads 89.0, within 1.5° of ±90, so the widget snaps it to 90.0, as here."]),
+    (45.0, -91.0, ["The slider reads -91.0, within 1.5° of ±90, so the widget snaps it to -90.0, as here."]),
+    (45.0, 20.0, []),
+])
+def test_the_fourth_gimbal_snippet_notes_each_angle_it_snapped_and_only_those(theta, beta, notes):
+    script = api.call("fourth-gimbal", {"theta": theta, "beta": beta})["code"]["python"]["en"]
+    assert [line[2:] for line in script.splitlines() if line.startswith("# The slider reads")] == notes
+
+
 @pytest.mark.parametrize("step", [0, 1, 2])
 def test_the_composition_stepper_snippet_names_its_step(step):
     scripts = api.call("composition-stepper", {"step": step})["code"]["python"]

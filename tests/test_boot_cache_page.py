@@ -142,3 +142,21 @@ def test_without_cache_storage_every_visit_downloads(site, page, server):
         visit(page, server + ARTICLE["en"])
         assert set(KEPT[:4]) <= set(requested)
     assert page.evaluate(CACHE_URLS) == []
+
+
+def test_without_boot_json_the_kept_copies_wait_for_a_visit_that_can_check_them(site, page, guard, server):
+    guard.allow(r"status of 404")
+    guard.allow(r"HTTP 404")
+    first = downloads(page)
+    visit(page, server + ARTICLE["en"])
+    kept = page.evaluate(CACHE_URLS)
+    page.route("**/boot.json", lambda r: r.fulfill(status=404, body="gone"))
+    unchecked = []
+    page.on("request", lambda r: unchecked.append(r.url.rsplit("/", 1)[-1]))
+    visit(page, server + ARTICLE["en"])  # nothing can be checked: Pyodide's own files are used
+    assert {"pyodide.asm.wasm", "pyodide.asm.js", "python_stdlib.zip"} <= set(unchecked)
+    assert page.evaluate(CACHE_URLS) == kept
+    page.unroute("**/boot.json")
+    again = downloads(page)
+    visit(page, server + ARTICLE["en"])
+    assert again == [] and set(KEPT[:4]) <= set(first)

@@ -67,8 +67,9 @@ async function storedResponse(name) {
   try {
     const cache = await bootCache;
     const copies = cache ? await cache.keys(storedURL(name, ""), { ignoreSearch: true }) : [];
-    if (!copies.length) return null;
-    const wanted = storedURL(name, await expectedHash(name));
+    const want = copies.length && (await expectedHash(name));
+    if (!want) return null; // nothing kept, or no boot.json to check a copy against (kept for later)
+    const wanted = storedURL(name, want);
     await Promise.all(copies.filter((r) => r.url !== wanted).map((r) => cache.delete(r)));
     return (await cache.match(wanted)) || null;
   } catch {

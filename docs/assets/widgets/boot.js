@@ -333,18 +333,18 @@ async function loadPython(snapshot, stdlib) {
 
 // Python with numpy and the widgets package: resolves to `widgets.api`'s PyProxy and Pyodide.
 async function bootPython() {
-  // Python's core, its glue and the standard library first, then the snapshot if it is fetched:
-  // they are the critical path. numpy's files follow once those are in (not sharing the link
-  // with them), and download while Python is restored or initialised.
+  // Python's core, its glue and the standard library first: they are the critical path. numpy's
+  // files follow once those are in, and download while Python initialises.
   const core = compiledCore();
   const stdlib = checkedFile("python_stdlib-site.zip.gz");
   const booted = routePyodideFetches(core, stdlib);
+  const afterCore = Promise.all([core, stdlib]);
+  const numpyFiles = afterCore.then(() => checkedFile("numpy-files.gz"));
+  const archive = afterCore.then(() => fetchBytes(widgetsURL));
   importScripts(`${indexURL}pyodide.js`);
-  const snapshot = importCoreScript().then(snapshotFile);
-  const afterPython = Promise.all([core, stdlib, snapshot]);
-  const numpyFiles = afterPython.then(() => checkedFile("numpy-files.gz"));
-  const archive = afterPython.then(() => fetchBytes(widgetsURL));
-  const python = snapshot.then((file) => loadPython(file, stdlib));
+  const python = importCoreScript()
+    .then(snapshotFile)
+    .then((snapshot) => loadPython(snapshot, stdlib));
   const [py, files, zip] = await Promise.all([python, numpyFiles, archive]);
   await installNumpy(py, files);
   py.unpackArchive(zip, "zip");

@@ -10,7 +10,7 @@ from scipy.spatial.transform import Rotation
 
 from widgets import api
 from widgets.formatting import fmt_matrix
-from tests.oracles import circle_residue, path_points, rotation, xy
+from tests.oracles import EXTENT, SIZE, circle_residue, path_points, rotation, xy
 from widgets.gimbal_lock_lab import RADII, RING_EXTENT, grid_matrices, render
 from widgets.gimbals import chain, distinct, freedom, snap
 from widgets.rotations import rot
@@ -286,3 +286,9 @@ def test_the_defaults_are_the_lock_at_30_and_20_degrees():
     assert out["matrices"]["E"] == ["0.0000", "0.0000", "1.0000", "0.7660", "0.6428", "0.0000",
                                     "-0.6428", "0.7660", "0.0000"]
     assert api.call("gimbal-lock-lab", {"gamma": 1})["error"]["code"] == "unknown-param"
+
+
+def test_the_trace_sphere_is_the_unit_sphere_drawn_at_the_figures_scale():
+    # The trace figure shows the unit sphere of axis tips in a plain figure: centred, radius SIZE / 2 / EXTENT.
+    assert lab(30.0, 90.0, 20.0)["svg"]["trace-sphere"] == {"cx": f"{SIZE / 2:.2f}", "cy": f"{SIZE / 2:.2f}",
+                                                           "r": f"{SIZE / 2 / EXTENT:.2f}"}

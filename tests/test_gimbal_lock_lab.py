@@ -10,7 +10,7 @@ from scipy.spatial.transform import Rotation
 
 from widgets import api
 from widgets.formatting import fmt_matrix
-from tests.oracles import EXTENT, SIZE, circle_residue, path_points, rotation, xy
+from tests.oracles import EXTENT, PX, SIZE, circle_residue, ends, path_points, rotation, segment_of, xy
 from widgets.gimbal_lock_lab import RADII, RING_EXTENT, grid_matrices, render
 from widgets.gimbals import chain, distinct, freedom, snap
 from widgets.rotations import rot
@@ -288,7 +288,13 @@ def test_the_defaults_are_the_lock_at_30_and_20_degrees():
     assert api.call("gimbal-lock-lab", {"gamma": 1})["error"]["code"] == "unknown-param"
 
 
-def test_the_trace_sphere_is_the_unit_sphere_drawn_at_the_figures_scale():
-    # The trace figure shows the unit sphere of axis tips in a plain figure: centred, radius SIZE / 2 / EXTENT.
-    assert lab(30.0, 90.0, 20.0)["svg"]["trace-sphere"] == {"cx": f"{SIZE / 2:.2f}", "cy": f"{SIZE / 2:.2f}",
-                                                           "r": f"{SIZE / 2 / EXTENT:.2f}"}
+def test_the_trace_figure_is_the_unit_sphere_in_its_world_axes():
+    # The unit sphere of axis tips in a plain figure: centred, of radius SIZE / 2 / EXTENT; each world
+    # axis drawn from −1.2 to +1.2 with its label at 1.32.
+    svg = lab(30.0, 90.0, 20.0)["svg"]
+    assert svg["trace-sphere"] == {"cx": f"{SIZE / 2:.2f}", "cy": f"{SIZE / 2:.2f}", "r": f"{SIZE / 2 / EXTENT:.2f}"}
+    for i, axis in enumerate("xyz"):
+        unit = np.eye(3)[i]
+        assert ends(svg[f"trace-world-{axis}"]) == pytest.approx(segment_of(-1.2 * unit, 1.2 * unit, 35.0, 20.0), abs=PX)
+        label = svg[f"trace-world-{axis}-label"]
+        assert (float(label["x"]), float(label["y"])) == pytest.approx(xy(1.32 * unit, 35.0, 20.0), abs=PX)

@@ -10,7 +10,7 @@ from scipy.spatial.transform import Rotation
 
 from widgets import api
 from widgets.formatting import fmt_matrix
-from tests.oracles import EXTENT, PX, SIZE, circle_residue, ends, path_points, rotation, segment_of, xy
+from tests.oracles import EXTENT, PX, SIZE, circle_residue, ends, path_points, rotation, segment_of, to_svg, xy
 from widgets.gimbal_lock_lab import RADII, RING_EXTENT, grid_matrices, render
 from widgets.gimbals import chain, distinct, freedom, snap
 from widgets.rotations import rot
@@ -298,3 +298,18 @@ def test_the_trace_figure_is_the_unit_sphere_in_its_world_axes():
         assert ends(svg[f"trace-world-{axis}"]) == pytest.approx(segment_of(-1.2 * unit, 1.2 * unit, 35.0, 20.0), abs=PX)
         label = svg[f"trace-world-{axis}-label"]
         assert (float(label["x"]), float(label["y"])) == pytest.approx(xy(1.32 * unit, 35.0, 20.0), abs=PX)
+
+
+def test_the_trace_of_body_x_is_a_dot_at_its_tip_for_every_combination():
+    # Every (α, β) of the 15° grid at θ = 30°: body x's tip, in front (depth ≥ 0) or behind.
+    out = lab(50.0, 30.0, 20.0)
+    angles = np.arange(-180.0, 180.0, 15.0)
+    a, b = np.meshgrid(angles, angles, indexing="ij")
+    grid = Rotation.from_euler("XYZ", np.column_stack([a.reshape(-1), np.full(a.size, 30.0), b.reshape(-1)]),
+                               degrees=True).as_matrix()
+    tips = to_svg(grid[:, :, 0], 35.0, 20.0)
+    for key, side in (("trace-x-front", tips[:, 2] >= 0), ("trace-x-back", tips[:, 2] < 0)):
+        drawn = path_points(out["svg"][key]["d"])
+        assert drawn.shape == (side.sum(), 2) and np.allclose(drawn, tips[side, :2], rtol=0, atol=PX), key
+    x, y = xy(e_of(50.0, 30.0, 20.0)[:, 0], 35.0, 20.0)
+    assert out["svg"]["trace-x-tip"] == {"cx": f"{x:.2f}", "cy": f"{y:.2f}"}

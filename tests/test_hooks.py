@@ -59,6 +59,8 @@ def test_a_page_gets_one_engine_status_with_its_first_widget():
     html = expand(f"<p>text</p>\n{SHORTCODE}\n<p>more</p>\n{SHORTCODE}", "en")
     assert html.count('data-role="engine"') == 1 and len(re.findall(r'\srole="status"', html)) == 1
     assert html.index("<p>text</p>") < html.index('data-role="engine"') < html.index("data-widget=")
+    # The second widget comes with nothing before it: the status is not repeated, not even as text.
+    assert re.search(r'<p>more</p>\n\s*<div class="gl-widget" id="frame-explorer-2"', html)
     assert "Static preview" in html
     assert expand("<p>no widget</p>") == "<p>no widget</p>"
 

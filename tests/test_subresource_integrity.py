@@ -2,10 +2,14 @@
 that it is the sha384 of the very file the tag loads."""
 import base64
 import hashlib
+import os
+import subprocess
+import sys
 from pathlib import Path
 from types import SimpleNamespace
 
 from hooks import subresource_integrity
+from tests.conftest import ROOT
 
 
 def sha384(data: bytes) -> str:
@@ -60,3 +64,26 @@ def test_after_the_build_every_page_of_the_site_is_rewritten(tmp_path):
     pinned = sha384(b"console.log('app');\n")
     for page, url in pages.items():
         assert page.read_text(encoding="utf-8") == f'<p>第一页</p><script src="{url}" integrity="{pinned}"></script>'
+
+
+# What a build does on a machine whose locale is ASCII: the pages are UTF-8 whatever the locale says.
+REWRITE_IN_ASCII_LOCALE = """
+import sys
+from types import SimpleNamespace
+from hooks import subresource_integrity
+subresource_integrity.on_post_build(SimpleNamespace(site_dir=sys.argv[1]))
+"""
+
+
+def test_pages_are_read_and_written_as_utf_8_under_an_ascii_locale_too(tmp_path):
+    site = small_site(tmp_path)
+    page = site / "index.html"
+    page.write_bytes('<p>万向锁</p><script src="assets/app.js"></script>'.encode("utf-8"))
+    subresource_integrity.on_post_build(SimpleNamespace(site_dir=str(site)))
+    pinned = page.read_bytes()
+    page.write_bytes('<p>万向锁</p><script src="assets/app.js"></script>'.encode("utf-8"))
+    env = {**os.environ, "LC_ALL": "C", "PYTHONCOERCECLOCALE": "0", "PYTHONUTF8": "0"}
+    run = subprocess.run([sys.executable, "-c", REWRITE_IN_ASCII_LOCALE, str(site)], cwd=ROOT, env=env,
+                         capture_output=True, text=True, encoding="utf-8")
+    assert run.returncode == 0, run.stderr
+    assert page.read_bytes() == pinned and "万向锁".encode("utf-8") in pinned

@@ -114,3 +114,21 @@ def test_the_arcball_rim_is_drawn_around_the_figures_centre():
 
 def test_a_zero_quaternion_is_refused_naming_qw_and_zero():
     assert call((0.0, 0.0, 0.0, 0.0)) == {"error": {"code": "zero-quaternion", "param": "qw", "value": "0"}}
+
+
+@pytest.mark.parametrize("order, middle, distance", [
+    ("xyz", 0.5, "89.5000°"), ("xyz", -0.5, "89.5000°"),   # Tait–Bryan: the nearer of ±90°
+    ("zxz", 90.5, "89.5000°"), ("zxz", 89.5, "89.5000°"),  # proper Euler: the nearer of 0° and 180°
+])
+def test_the_distance_to_the_lock_is_to_the_nearer_singular_middle_angle(order, middle, distance):
+    rotation = Rotation.from_euler(order.upper(), [20.0, middle, 30.0], degrees=True)
+    assert call(as_q(rotation), order=order)["text"]["distance"] == distance
+
+
+@pytest.mark.parametrize("order, frame", [("xyz", "intrinsic"), ("zyx", "extrinsic"), ("zxz", "intrinsic")])
+def test_off_the_lock_the_combination_shown_is_its_name_evaluated(order, frame):
+    rotation = Rotation.from_euler(scipy_seq(order, frame), [20.0, 50.0, 30.0], degrees=True)
+    text = call(as_q(rotation), order=order, frame=frame)["text"]
+    a1, a3 = (float(text[f"s1-a{n}"][:-1]) for n in (1, 3))
+    value = a1 + a3 if text["combination-name"] == "θ₁ + θ₃" else a1 - a3
+    assert same_angle(float(text["combination"][:-1]), value, 0.011)

@@ -14,7 +14,8 @@ from hooks.strings import STRINGS as SHARED
 from widgets import api
 from widgets.figure_stepper import ARC_AT, ARC_RADIUS, FIGURES, NAME, PARAMS, frames, render
 from widgets.formatting import fmt_angle
-from tests.oracles import PX, circle_conditioning, circle_residue, ends, path_points, polygon_points, segment_of, to_svg
+from tests.oracles import (PX, camera as camera_rows, circle_conditioning, circle_residue, ends, path_points, polygon_points,
+                           segment_of, to_svg)
 from widgets.scene import figure as scene_figure
 
 TOL = 1e-12
@@ -321,3 +322,25 @@ def test_the_lock_label_sits_under_the_world_x_label_and_grows_toward_the_centre
         assert label["class"] == f"gl-locked-label gl-grow-{grows}"
         sides.add(grows)
     assert sides == {"left", "right"}
+
+
+@pytest.mark.parametrize("fig, k, az, el", [("3", 2, 35.0, 20.0), ("2", 1, -60.0, 40.0), ("7", 2, 120.0, -15.0)])
+def test_the_sense_arrow_is_a_300_degree_arc_about_the_axis_with_its_head_at_the_end(fig, k, az, el):
+    # By hand from the docstring: a circle of radius 0.13 about u at 0.85 u, starting on the side of the
+    # screen's up (a) and turning toward b = u × a for 300° in 16 points; the head 0.08 ahead along the
+    # arc's tangent at its end, 0.045 to either side; the label 0.14 beyond the start.
+    out = call(fig, k, 1.0, az, el)["svg"]
+    u = frames(fig, k, 1.0)[2]
+    up = camera_rows(az, el)[1]
+    a = (up - (up @ u) * u) / np.linalg.norm(up - (up @ u) * u)
+    b = np.cross(u, a)
+    phis = np.radians(np.linspace(0.0, 300.0, 16))
+    ring = 0.85 * u + 0.13 * (np.cos(phis)[:, None] * a + np.sin(phis)[:, None] * b)
+    assert path_points(out["rot-arc"]["d"]) == pytest.approx(to_svg(ring, az, el)[:, :2], abs=PX)
+    end, radial = ring[-1], np.cos(phis[-1]) * a + np.sin(phis[-1]) * b
+    tangent = -np.sin(phis[-1]) * a + np.cos(phis[-1]) * b
+    head = [end + 0.08 * tangent, end + 0.045 * radial, end - 0.045 * radial]
+    assert polygon_points(out["rot-arrow"]["points"]) == pytest.approx(to_svg(head, az, el)[:, :2], abs=PX)
+    label = out["rot-label"]
+    assert (float(label["x"]), float(label["y"])) == pytest.approx(
+        tuple(to_svg([0.85 * u + (0.13 + 0.14) * a], az, el)[0, :2]), abs=PX)

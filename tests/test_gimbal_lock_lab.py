@@ -311,5 +311,22 @@ def test_the_trace_of_body_x_is_a_dot_at_its_tip_for_every_combination():
     for key, side in (("trace-x-front", tips[:, 2] >= 0), ("trace-x-back", tips[:, 2] < 0)):
         drawn = path_points(out["svg"][key]["d"])
         assert drawn.shape == (side.sum(), 2) and np.allclose(drawn, tips[side, :2], rtol=0, atol=PX), key
+        # Each dot is a zero-length segment with round caps, one after another, a space apart.
+        assert re.fullmatch(r"M-?[\d.]+,-?[\d.]+h0( M-?[\d.]+,-?[\d.]+h0)*", out["svg"][key]["d"]), key
     x, y = xy(e_of(50.0, 30.0, 20.0)[:, 0], 35.0, 20.0)
     assert out["svg"]["trace-x-tip"] == {"cx": f"{x:.2f}", "cy": f"{y:.2f}"}
+
+
+def test_a_dot_on_the_rim_of_the_trace_sphere_is_drawn_in_front():
+    # Seen from +x (az = el = 0) at θ = 0, every body z tip is (0, −sin α, cos α): depth exactly 0.
+    out = lab(0.0, 0.0, 0.0, az=0.0, el=0.0)
+    assert out["svg"]["trace-z-back"]["d"] == "" and out["svg"]["trace-z-front"]["d"].count("h0") == 24
+
+
+def test_distinct_rows_are_those_at_least_the_square_root_of_tol_apart():
+    # Unit rows a, b: a·b > 1 − tol/2 exactly when |a − b|² < tol. Here tol = 1e-6.
+    def at(d2):  # a unit vector whose squared distance from x is d2
+        c = 1 - d2 / 2
+        return [c, np.sqrt(1 - c * c), 0.0]
+    assert distinct(np.array([[1.0, 0.0, 0.0], at(0.8e-6)])).tolist() == [0]
+    assert distinct(np.array([[1.0, 0.0, 0.0], at(1.2e-6)])).tolist() == [0, 1]

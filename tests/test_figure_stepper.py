@@ -337,6 +337,7 @@ def test_the_sense_arrow_is_a_300_degree_arc_about_the_axis_with_its_head_at_the
     phis = np.radians(np.linspace(0.0, 300.0, 16))
     ring = 0.85 * u + 0.13 * (np.cos(phis)[:, None] * a + np.sin(phis)[:, None] * b)
     assert path_points(out["rot-arc"]["d"]) == pytest.approx(to_svg(ring, az, el)[:, :2], abs=PX)
+    assert re.fullmatch(r"M-?\d+\.\d\d,-?\d+\.\d\d( L-?\d+\.\d\d,-?\d+\.\d\d){15}", out["rot-arc"]["d"])
     end, radial = ring[-1], np.cos(phis[-1]) * a + np.sin(phis[-1]) * b
     tangent = -np.sin(phis[-1]) * a + np.cos(phis[-1]) * b
     head = [end + 0.08 * tangent, end + 0.045 * radial, end - 0.045 * radial]

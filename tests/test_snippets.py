@@ -97,6 +97,16 @@ def test_the_fourth_gimbal_snippet_notes_each_angle_it_snapped_and_only_those(th
     assert [line[2:] for line in script.splitlines() if line.startswith("# The slider reads")] == notes
 
 
+@pytest.mark.parametrize("widget, middle", [("gimbal-lock-lab", "theta"), ("extrinsic-lock", "a2")])
+@pytest.mark.parametrize("value, notes", [
+    (89.0, ["The slider reads 89.0, within 1.5° of ±90, so the widget snaps it to 90.0, as here."]),
+    (45.0, []),
+])
+def test_the_locking_snippets_note_a_snapped_middle_angle_and_only_then(widget, middle, value, notes):
+    script = api.call(widget, {middle: value})["code"]["python"]["en"]
+    assert [line[2:] for line in script.splitlines() if line.startswith("# The slider reads")] == notes
+
+
 @pytest.mark.parametrize("step", [0, 1, 2])
 def test_the_composition_stepper_snippet_names_its_step(step):
     scripts = api.call("composition-stepper", {"step": step})["code"]["python"]

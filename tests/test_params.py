@@ -26,6 +26,12 @@ def test_bad_parameters_are_refused(given, code):
     assert err.value.param == next(iter(given))
 
 
+@pytest.mark.parametrize("value, shown", [(math.inf, "inf"), (-math.inf, "-inf"), (math.nan, "nan")])
+def test_a_value_that_is_no_finite_number_is_refused_showing_it(value, shown):
+    assert api.call("frame-explorer", {"a1": value}) == {
+        "error": {"code": "not-a-number", "param": "a1", "value": shown}}
+
+
 def test_a_refusal_that_escapes_says_what_was_refused():
     with pytest.raises(ParamError, match=r"^out-of-range: a1=200\.0$"):
         validate(PARAMS, {"a1": 200.0})

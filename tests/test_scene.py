@@ -84,3 +84,19 @@ def test_body_axes_describe_the_columns_of_e_to_2_decimals(a):
         values = [float(v) for v in said[f"q-dir-{axis}"].strip("()").split(", ")]
         assert values == pytest.approx(list(e[:, i]), abs=0.0051)
         assert "-0.00" not in said[f"q-dir-{axis}"]  # no negative zero
+
+
+def test_the_world_axes_and_their_labels_are_where_the_camera_puts_them():
+    svg = figure(np.eye(3), 35.0, 20.0)
+    for i, axis in enumerate("xyz"):
+        unit = np.eye(3)[i]
+        assert ends(svg[f"world-{axis}"]) == pytest.approx(segment_of(-1.25 * unit, 1.25 * unit, 35.0, 20.0), abs=PX)
+        x, y, _ = to_svg([1.36 * unit], 35.0, 20.0)[0]
+        assert (float(svg[f"world-{axis}-label"]["x"]), float(svg[f"world-{axis}-label"]["y"])) == pytest.approx(
+            (x, y), abs=PX)
+
+
+def test_a_body_axis_on_the_rim_is_drawn_solid():
+    # Seen from +x (az = el = 0) the unrotated y and z axes lie in the picture plane: depth exactly 0.
+    svg = figure(np.eye(3), 0.0, 0.0)
+    assert [svg[f"body-{axis}"]["stroke-dasharray"] for axis in "xyz"] == ["none", "none", "none"]

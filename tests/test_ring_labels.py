@@ -2,6 +2,7 @@
 poses no label box overlaps another label, an axle or a pin, and at the article's locked poses
 no ring crosses a label either. Checked from the SVG data alone, by sampling every line."""
 import re
+import warnings
 
 import numpy as np
 import pytest
@@ -9,6 +10,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from widgets import api
+from widgets.gimbals import boxes_meet_segments
 
 SIZE = 320.0
 HALF = np.array([9.0, 8.0])  # two bold 15 px glyphs, e.g. z″, seen as a box around the label's centre
@@ -77,3 +79,14 @@ def test_no_label_ever_hides_under_a_label_axle_or_pin(alpha, theta, beta, gamma
     pose = {"alpha": alpha, "theta": theta, "beta": beta, "az": az, "el": el}
     check("gimbal-lock-lab", pose, rings_too=False)
     check("fourth-gimbal", {**pose, "gamma": gamma}, rings_too=False)
+
+
+def test_a_segment_along_a_box_side_or_parallel_inside_it_meets_the_box():
+    # A box [0, 10] × [0, 4]; vertical segments (no x extent): on its left side, 0.5 inside it, and
+    # 0.5 outside it. Liang–Barsky's 0/0 on the side must neither warn nor count as outside.
+    centres, half = np.array([[5.0, 2.0]]), np.array([5.0, 2.0])
+    a = np.array([[0.0, 1.0], [0.5, 1.0], [-0.5, 1.0]])
+    b = np.array([[0.0, 3.0], [0.5, 3.0], [-0.5, 3.0]])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert boxes_meet_segments(centres, half, a, b).tolist() == [[True, True, False]]

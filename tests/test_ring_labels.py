@@ -85,8 +85,9 @@ def test_a_segment_along_a_box_side_or_parallel_inside_it_meets_the_box():
     # A box [0, 10] × [0, 4]; vertical segments (no x extent): on its left side, 0.5 inside it, and
     # 0.5 outside it. Liang–Barsky's 0/0 on the side must neither warn nor count as outside.
     centres, half = np.array([[5.0, 2.0]]), np.array([5.0, 2.0])
-    a = np.array([[0.0, 1.0], [0.5, 1.0], [-0.5, 1.0]])
-    b = np.array([[0.0, 3.0], [0.5, 3.0], [-0.5, 3.0]])
+    # The last one is horizontal and ends on the left side: touching is meeting.
+    a = np.array([[0.0, 1.0], [0.5, 1.0], [-0.5, 1.0], [-2.0, 2.0]])
+    b = np.array([[0.0, 3.0], [0.5, 3.0], [-0.5, 3.0], [0.0, 2.0]])
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        assert boxes_meet_segments(centres, half, a, b).tolist() == [[True, True, False]]
+        assert boxes_meet_segments(centres, half, a, b).tolist() == [[True, True, False, True]]

@@ -91,3 +91,18 @@ def test_a_segment_along_a_box_side_or_parallel_inside_it_meets_the_box():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         assert boxes_meet_segments(centres, half, a, b).tolist() == [[True, True, False, True]]
+
+
+def test_a_label_boxed_in_on_its_axle_moves_diagonally_to_the_nearest_free_place():
+    # Hand-made: two axles cross at the label's place, so every place along them or straight
+    # off them is taken. The label box is 24 x 21 px (LABEL_HALF 12, 10.5), so the first free
+    # shift is 28 px (at 16 px, 45° leaves the box on the vertical axle: 16 cos 45° = 11.3 < 12),
+    # and of the 8 directions at 45° steps the first that is free is 45° itself.
+    from widgets.gimbals import place_labels
+
+    axles = np.array([[[50.0, 0.0], [50.0, 100.0]], [[0.0, 50.0], [100.0, 50.0]]])
+    far_ring = [np.array([[190.0, 190.0], [195.0, 190.0], [190.0, 190.0]])]
+    placed = place_labels([np.array([[50.0, 50.0]])], [np.array([1.0, 0.0])], axles,
+                          np.array([[180.0, 10.0]]), far_ring, 200.0)
+    step = 28.0 / np.sqrt(2.0)
+    np.testing.assert_allclose(placed[0], [50.0 + step, 50.0 + step], atol=1e-12)

@@ -61,3 +61,13 @@ def test_at_the_default_camera_z_is_drawn_up_and_y_to_the_right():
     assert drawn["y"][1][0] > drawn["y"][0][0]
     # cos 20° of the z axis' length shows: 137.93 px · 0.9397 above the centre.
     assert 160 - drawn["z"][1][1] == pytest.approx((REACH - 160) * np.cos(np.radians(20)), abs=0.006)
+
+
+def test_a_label_point_is_written_to_the_hundredth_of_a_pixel():
+    # At az = el = 0 the camera looks down −x: world +y goes right, +z up. A 320 px view of ±1.45
+    # puts the origin at 160 and a unit at 320 / 2.9 px (hand computation).
+    from widgets.projection import View
+
+    unit = 320.0 / 2.9
+    assert View(0.0, 0.0).point((0.0, 1.0, 0.0)) == {"x": f"{160.0 + unit:.2f}", "y": "160.00"} == {"x": "270.34", "y": "160.00"}
+    assert View(0.0, 0.0).point((0.0, 0.0, 1.0)) == {"x": "160.00", "y": f"{160.0 - unit:.2f}"} == {"x": "160.00", "y": "49.66"}

@@ -106,3 +106,23 @@ def test_a_label_boxed_in_on_its_axle_moves_diagonally_to_the_nearest_free_place
                           np.array([[180.0, 10.0]]), far_ring, 200.0)
     step = 28.0 / np.sqrt(2.0)
     np.testing.assert_allclose(placed[0], [50.0 + step, 50.0 + step], atol=1e-12)
+
+
+@pytest.mark.parametrize("x, other", [
+    (12.0, None),     # its box touches the figure's left edge: still inside
+    (12.5, None),     # half a pixel inside the left edge
+    (188.0, None),    # its box touches the right edge of a 200 px figure
+    (100.0, 76.0),    # its box touches an earlier label's (24 px apart: two half-widths of 12)
+    (100.0, 70.0),    # 30 px from an earlier label: clear of it by 6 px
+])
+def test_a_label_whose_plain_place_is_free_stays_there(x, other):
+    from widgets.gimbals import place_labels
+
+    far_axle = np.array([[[190.0, 190.0], [195.0, 190.0]]])
+    far_ring = [np.array([[190.0, 195.0], [195.0, 195.0], [190.0, 195.0]])]
+    anchors = [np.array([[x, 100.0]])]
+    if other is not None:  # placed first, at its own free place
+        anchors.insert(0, np.array([[other, 100.0]]))
+    outward = [np.array([0.0, -1.0])] * len(anchors)
+    placed = place_labels(anchors, outward, far_axle, np.array([[10.0, 190.0]]), far_ring, 200.0)
+    np.testing.assert_array_equal(placed[-1], [x, 100.0])

@@ -268,3 +268,23 @@ def test_euler_recovery_snippet_assigns_the_angles_and_the_matrix(q, order, fram
         assert np.abs(Rotation.from_euler(seq, ns["angles"], degrees=True).as_matrix() - shown_matrix).max() <= tolerance
         if not solution.lock:
             assert np.abs(wrapped(ns["angles"] - np.array(solution.angles))).max() <= 1e-6, lang
+
+
+@pytest.mark.parametrize("name", sorted({n for n in api.WIDGETS if "code" in api.call(n, {})}))
+def test_each_snippet_is_laid_out_as_pep_8_asks_and_its_helpers_say_what_they_do(name):
+    for lang, script in api.call(name, {})["code"]["python"].items():
+        # Two blank lines around a function, never three; no trailing blanks.
+        assert "\n\n\n\n" not in script and not script.endswith("\n\n"), (name, lang)
+        assert all(line == line.rstrip() for line in script.splitlines()), (name, lang)
+        for helper in snippets.HELPERS:
+            if f"def {helper}(" in script:
+                assert f'"""{snippets.COMMENTS[lang][helper + "-doc"]}"""' in script, (name, lang, helper)
+
+
+def test_a_snippet_showing_one_matrix_prints_it_plainly_and_several_one_per_paragraph():
+    for lang in ("zh", "en"):
+        one = snippets.frame_explorer("xyz", "intrinsic", 30.0, 40.0, 50.0)[lang]
+        assert one.endswith("\nprint(E)\n"), lang
+        lab = api.call("gimbal-lock-lab", {})["code"]["python"][lang]
+        last = lab.rstrip("\n").splitlines()[-1]
+        assert last.startswith("print(") and last.endswith(", sep='\\n\\n')") and last.count(",") >= 2, last

@@ -63,13 +63,38 @@ def test_the_snapshot_file_leaves_out_exactly_its_all_zero_pages(built):
     page = 65536
     assert pages[0] == 0  # Pyodide's own header
     assert list(pages) == sorted(set(pages)) and pages[-1] < -(-length // page)
-    offset = 8 + 4 * count
+    listed = struct.unpack_from("<I", data, 8 + 4 * count)[0]
+    offset = 12 + 4 * count + -(-listed // 4) * 4
     for number in pages:
         size = min(page, length - number * page)
         assert any(data[offset:offset + size]), number  # a stored page is never all zeros
         offset += size
     assert offset == len(data)
-    assert 0.5 * length < len(data) < length  # about a third of the heap is zero pages
+    assert 0.5 * length < len(data) < length  # a third of the heap or more is zero pages
+
+
+def test_the_snapshot_lists_numpys_extension_modules_and_the_widgets_it_imported(built):
+    import gzip
+    import struct
+    site, _ = built
+    data = gzip.decompress((site / "assets" / "pyodide" / "snapshot.bin.gz").read_bytes())
+    count = struct.unpack_from("<I", data, 4)[0]
+    listed = struct.unpack_from("<I", data, 8 + 4 * count)[0]
+    imported = json.loads(data[12 + 4 * count:12 + 4 * count + listed])
+    # Every extension module that numpy-files.gz carries, each with a handle and a table length
+    # that grows library by library.
+    numpy_files = gzip.decompress((site / "assets" / "pyodide" / "numpy-files.gz").read_bytes())
+    head = struct.unpack_from("<I", numpy_files)[0]
+    libraries = [f"/lib/python3.12/site-packages/{path}" for path, _ in json.loads(numpy_files[4:4 + head])
+                 if path.endswith(".so")]
+    assert [library["path"] for library in imported["libraries"]] == libraries != []
+    tables = [library["table"] for library in imported["libraries"]]
+    assert tables == sorted(set(tables)) and all(library["handle"] > 0 for library in imported["libraries"])
+    # The widgets' sources, digested as the worker digests the ones it unpacks (boot.js, sameWidgets).
+    digest = hashlib.sha256()
+    for path in sorted((ROOT / "widgets").glob("*.py")):
+        digest.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
+    assert imported["widgets"] == digest.hexdigest()
 
 
 def test_boot_json_holds_the_sha256_of_each_accelerator_as_the_worker_uses_it(built):

@@ -1,6 +1,7 @@
 """Faults the reader's browser may meet: each ends in a clear, translated message, the
 prerendered numbers stay, and nothing spins forever."""
 import gzip
+import json
 
 import pytest
 
@@ -215,12 +216,86 @@ def test_without_a_usable_boot_accelerator_python_boots_without_it(site, page, g
     numpy_file = worker.evaluate("() => pyodide.runPython('import numpy; numpy.__file__')")
     assert numpy_file.endswith(".pyc") == (accelerator != "numpy-files.gz")
     assert worker.evaluate("() => 'numpy' in pyodide.loadedPackages") == (accelerator == "numpy-files.gz")
-    # Python was restored from the snapshot exactly when the worker fetched it (this machine's
-    # link is fast enough) and it was usable.
-    restored = worker.evaluate("() => ArrayBuffer.isView(pyodide._api.config._loadSnapshot)")
-    assert restored == ("snapshot.bin.gz" in requested and accelerator != "snapshot.bin.gz")
-    if accelerator not in requested:
+    # The snapshot holds numpy imported, so it needs numpy's files as well: with either unusable,
+    # Python was initialised (after a restore that was given up, when the snapshot was fetched).
+    assert not worker.evaluate("() => ArrayBuffer.isView(pyodide._api.config._loadSnapshot)")
+    if "snapshot.bin.gz" not in requested:
         pytest.skip("the link to this machine was judged too slow for the snapshot (a loaded machine)")
+
+
+def restored(page) -> bool:
+    worker = next(w for w in page.workers if "widgets/worker.js" in w.url)
+    return worker.evaluate("() => ArrayBuffer.isView(pyodide._api.config._loadSnapshot)")
+
+
+def test_a_snapshot_of_other_widgets_sources_is_not_used(site, page, guard):
+    # A site built after widgets/ changed, without the setup that makes the snapshot again: its
+    # widgets.zip holds sources the snapshot did not import. The live numbers are the new code's.
+    import io
+    import zipfile
+
+    def changed(route):
+        with zipfile.ZipFile(io.BytesIO(route.fetch().body())) as old:
+            out = io.BytesIO()
+            with zipfile.ZipFile(out, "w") as new:
+                for info in old.infolist():
+                    data = old.read(info)
+                    new.writestr(info, data + b"\n# changed\n" if info.filename == "widgets/api.py" else data)
+        route.fulfill(status=200, body=out.getvalue(), headers={"content-type": "application/zip"})
+
+    requested = []
+    page.on("request", lambda r: requested.append(r.url.rsplit("/", 1)[-1]))
+    page.route("**/widgets.zip", changed)
+    site.open(ARTICLE["en"])
+    assert matrices(page.locator('[data-widget="frame-explorer"]').first) == expected_matrices(START)
+    assert not restored(page)
+    if "snapshot.bin.gz" not in requested:
+        pytest.skip("the link to this machine was judged too slow for the snapshot (a loaded machine)")
+
+
+def test_a_snapshot_whose_libraries_would_load_elsewhere_is_not_used(built, site, page, guard):
+    # The snapshot's list says numpy's core library left the function table one entry longer than
+    # this Pyodide makes it (boot.json names the changed file, so it passes the hash check): the
+    # library's functions would sit at other addresses, so Python is initialised instead.
+    import hashlib
+    import struct
+
+    pyodide = built[0] / "assets" / "pyodide"
+    data = bytearray(gzip.decompress((pyodide / "snapshot.bin.gz").read_bytes()))
+    count = struct.unpack_from("<I", data, 4)[0]
+    start = 12 + 4 * count
+    length = struct.unpack_from("<I", data, start - 4)[0]
+    imported = json.loads(data[start:start + length])
+    imported["libraries"][-1]["table"] += 1
+    listed = json.dumps(imported, separators=(",", ":")).encode()
+    assert len(listed) <= -(-length // 4) * 4
+    data[start - 4:start + -(-length // 4) * 4] = struct.pack("<I", len(listed)) + listed.ljust(-(-length // 4) * 4)
+    hashes = json.loads((pyodide / "boot.json").read_text())
+    hashes["snapshot.bin.gz"] = hashlib.sha256(data).hexdigest()
+    page.route("**/boot.json", lambda r: r.fulfill(status=200, body=json.dumps(hashes),
+                                                    headers={"content-type": "application/json"}))
+    page.route("**/snapshot.bin.gz", lambda r: r.fulfill(status=200, body=gzip.compress(bytes(data), 1),
+                                                          headers={"content-type": "application/gzip"}))
+    requested = []
+    page.on("request", lambda r: requested.append(r.url.rsplit("/", 1)[-1]))
+    site.open(ARTICLE["en"])
+    assert matrices(page.locator('[data-widget="frame-explorer"]').first) == expected_matrices(START)
+    assert not restored(page)
+    if "snapshot.bin.gz" not in requested:
+        pytest.skip("the link to this machine was judged too slow for the snapshot (a loaded machine)")
+
+
+def test_python_restored_from_the_snapshot_has_numpy_and_the_widgets_already_imported(site, page):
+    site.open(ARTICLE["en"])
+    if not restored(page):
+        pytest.skip("the link to this machine was judged too slow for the snapshot (a loaded machine)")
+    worker = next(w for w in page.workers if "widgets/worker.js" in w.url)
+    # Imported before the snapshot was taken: their modules' code objects were never compiled
+    # here, and numpy's core library answers from the address the snapshot recorded.
+    probe = "import sys; [m in sys.modules for m in ('numpy', 'numpy.linalg', 'widgets.api', 'widgets.gimbals')]"
+    assert worker.evaluate(f"() => pyodide.runPython({json.dumps(probe)}).toJs()") == [True] * 4
+    inverse = "import numpy; numpy.linalg.inv(numpy.diag([2.0, 4.0])).tolist()"  # exact in binary
+    assert worker.evaluate(f"() => pyodide.runPython({json.dumps(inverse)}).toJs()") == [[0.5, 0.0], [0.0, 0.25]]
 
 
 def test_on_a_slow_link_python_initialises_instead_of_downloading_the_snapshot(site, page, context):

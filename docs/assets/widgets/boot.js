@@ -7,6 +7,8 @@
 const indexURL = new URL("../pyodide/", self.location).href;
 const widgetsURL = new URL("widgets.zip", self.location).href;
 const SITE_PACKAGES = "/lib/python3.12/site-packages";
+// Python as `python -OO`, as in the snapshot (scripts/make_boot_assets.mjs says why).
+const PYTHON_ENV = { HOME: "/home/pyodide", PYTHONOPTIMIZE: "2" };
 const CORE_URL = `${indexURL}pyodide.asm.wasm`;
 const STDLIB_URL = `${indexURL}python_stdlib.zip`;
 const CORE_GZ = "pyodide.asm.wasm.gz";
@@ -215,25 +217,40 @@ async function snapshotFile() {
   return (await storedFile(SNAPSHOT_GZ)) || (snapshotPays() ? downloadedFile(SNAPSHOT_GZ) : null);
 }
 
-// The snapshot as Pyodide wrote it, from the file without its all-zero pages (the layout is
-// described in scripts/make_boot_assets.mjs).
-function withZeroPages(file) {
+// The snapshot file's parts (its layout is described in scripts/make_boot_assets.mjs): the
+// snapshot as Pyodide wrote it, all-zero pages put back, the dynamic libraries that were loaded
+// when it was taken, and the digest of the widgets it imported.
+function snapshotParts(file) {
   const PAGE = 65536;
-  const [length, count] = new Uint32Array(file.buffer, file.byteOffset, 2);
+  const words = new DataView(file.buffer, file.byteOffset);
+  const [length, count] = [words.getUint32(0, true), words.getUint32(4, true)];
   const pages = new Uint32Array(file.buffer, file.byteOffset + 8, count);
-  const snapshot = new Uint8Array(length);
-  let offset = 8 + 4 * count;
+  const listLength = words.getUint32(8 + 4 * count, true);
+  const listStart = 12 + 4 * count;
+  const { widgets, libraries } = JSON.parse(new TextDecoder().decode(file.subarray(listStart, listStart + listLength)));
+  const memory = new Uint8Array(length);
+  let offset = listStart + Math.ceil(listLength / 4) * 4;
   for (const page of pages) {
     const size = Math.min(PAGE, length - page * PAGE);
-    snapshot.set(file.subarray(offset, offset + size), page * PAGE);
+    memory.set(file.subarray(offset, offset + size), page * PAGE);
     offset += size;
   }
-  return snapshot;
+  return { memory, libraries, widgets };
 }
 
-// numpy's files as make_boot_assets.mjs laid them out, written into Python's site-packages: the
-// extension modules load when `import numpy` opens them.
-async function writeFiles(py, image) {
+// Are the widgets unpacked in the home folder the ones the snapshot imported? Digested as
+// make_boot_assets.mjs digests their sources: each name, a NUL, its bytes, a NUL, in name order.
+async function sameWidgets(py, digest) {
+  const dir = "/home/pyodide/widgets";
+  const names = py.FS.readdir(dir).filter((name) => name.endsWith(".py")).sort();
+  const nul = new Uint8Array(1);
+  const parts = names.flatMap((name) => [new TextEncoder().encode(name), nul, py.FS.readFile(`${dir}/${name}`), nul]);
+  return (await sha256(await new Blob(parts).arrayBuffer())) === digest;
+}
+
+// numpy's files as make_boot_assets.mjs laid them out, written into Python's site-packages;
+// returns the extension modules' paths.
+function writeFiles(py, image) {
   const headLength = new DataView(image.buffer, image.byteOffset).getUint32(0, true);
   const files = JSON.parse(new TextDecoder().decode(image.subarray(4, 4 + headLength)));
   let offset = 4 + headLength;
@@ -243,7 +260,44 @@ async function writeFiles(py, image) {
     py.FS.writeFile(full, image.subarray(offset, offset + size));
     offset += size;
   }
-  for (const [path] of files) if (path.endsWith(".so")) await py._api.loadDynlib(`${SITE_PACKAGES}/${path}`, false);
+  return files.map(([path]) => `${SITE_PACKAGES}/${path}`).filter((path) => path.endsWith(".so"));
+}
+
+// numpy's extension modules instantiated again where the restored Python expects them: Emscripten
+// takes each one's memory and table addresses from the handle the snapshot recorded (its dso
+// struct, in the restored memory), and the library's memory is then put back as the snapshot had
+// it (instantiating wrote the library's initial data over it). A table that grew differently
+// means the functions' addresses moved: the snapshot is then not used.
+async function restoreLibraries(py, libraries, memory) {
+  const module = py._module;
+  const table = module.wasmTable;
+  const flags = { loadAsync: true, nodelete: true, allowUndefined: true, global: false, fs: py.FS };
+  const image = memory.subarray(new DataView(memory.buffer, memory.byteOffset).getUint32(4, true)); // after Pyodide's header
+  const helper = movedCountArgs(module, module.HEAPU32[(libraries[0].handle + 20) >> 2]);
+  for (const { path, handle, table: length } of libraries) {
+    await module.loadDynamicLibrary(path, flags, {}, handle);
+    if (table.length !== length) throw new Error(`${fileName(path)}: function table ${table.length}, not ${length}`);
+    const [base, size] = [module.HEAPU32[(handle + 12) >> 2], module.HEAPU32[(handle + 16) >> 2]];
+    module.HEAPU8.set(image.subarray(base, base + size), base);
+  }
+  helper();
+}
+
+// At start-up, where the browser can (not in Node, where the snapshot is made), Pyodide adds one
+// function to the table, Python's count-args helper for calls through C function pointers, at
+// the slot the first library will take. It is taken out of the way, and put back after the
+// libraries (returned as a function to call then). Any other difference from the snapshot's
+// table is refused.
+function movedCountArgs(module, start) {
+  const extra = module.wasmTable.length - start;
+  if (extra === 0) return () => {};
+  if (extra !== 1 || module._PyEM_CountArgsPtr !== start) throw new Error("function table differs from the snapshot's");
+  const countArgs = module.getWasmTableEntry(start);
+  return () => {
+    const slot = module.getEmptyTableSlot();
+    module.setWasmTableEntry(slot, countArgs);
+    module._PyEM_CountArgsPtr = slot;
+  };
 }
 
 // --- fallbacks: Pyodide's own files, and its own errors --------------------------------------
@@ -296,10 +350,11 @@ function routePyodideFetches(core, stdlib) {
   return () => { booted = true; };
 }
 
-// numpy from its files when they came and check out, otherwise from its wheel, by Pyodide.
+// numpy from its files when they came and check out (its extension modules load when `import
+// numpy` opens them), otherwise from its wheel, by Pyodide.
 async function installNumpy(py, files) {
   if (files) {
-    await writeFiles(py, files);
+    for (const path of writeFiles(py, files)) await py._api.loadDynlib(path, false);
     return;
   }
   await py.loadPackage("numpy");
@@ -315,20 +370,37 @@ async function fetchBytes(url) {
 
 // --- the boot ------------------------------------------------------------------------------
 
-// Python restored from the snapshot (several times faster than initialising it) when it came and
-// checks out, and only on the trimmed standard library it was made with; otherwise initialised.
-// If the boot from it fails, Python boots once more the ordinary way, which reports the error.
-async function loadPython(snapshot, stdlib) {
-  if (snapshot && (await stdlib)) {
-    try {
-      return await loadPyodide({ indexURL, _loadSnapshot: withZeroPages(snapshot) });
-    } catch {
-      // the ordinary boot follows, and a snapshot that failed is not kept for the next visit
-      downloaded.delete(SNAPSHOT_GZ);
-      await dropStored(SNAPSHOT_GZ);
-    }
+// Python restored from the snapshot, with numpy and the widgets already imported (several times
+// faster than initialising it and importing them), when it came and checks out, and only on the
+// trimmed standard library it was made with, with numpy's files, and with the widgets it imported
+// (a site built after a change to widgets/ without setup's `make` has others); otherwise null. A
+// snapshot that fails is not kept for the next visit.
+async function restoredPython(file, stdlib, numpyFiles, zip) {
+  if (!file || !(await stdlib)) return null;
+  try {
+    const { memory, libraries, widgets } = snapshotParts(file);
+    const py = await loadPyodide({ indexURL, _loadSnapshot: memory });
+    const files = await numpyFiles;
+    if (!files) return null; // not the snapshot's fault: it is kept
+    writeFiles(py, files);
+    await restoreLibraries(py, libraries, memory);
+    py.unpackArchive(zip, "zip");
+    if (await sameWidgets(py, widgets)) return py;
+  } catch {
+    // a snapshot this Pyodide cannot use: dropped below
   }
-  return loadPyodide({ indexURL });
+  downloaded.delete(SNAPSHOT_GZ);
+  await dropStored(SNAPSHOT_GZ);
+  return null;
+}
+
+// Python initialised the ordinary way, numpy installed, the widgets unpacked; an error here is
+// the boot's.
+async function initialisedPython(numpyFiles, zip) {
+  const py = await loadPyodide({ indexURL, env: PYTHON_ENV });
+  await installNumpy(py, await numpyFiles);
+  py.unpackArchive(zip, "zip");
+  return py;
 }
 
 // Python with numpy and the widgets package: resolves to `widgets.api`'s PyProxy and Pyodide.
@@ -342,12 +414,8 @@ async function bootPython() {
   const numpyFiles = afterCore.then(() => checkedFile("numpy-files.gz"));
   const archive = afterCore.then(() => fetchBytes(widgetsURL));
   importScripts(`${indexURL}pyodide.js`);
-  const python = importCoreScript()
-    .then(snapshotFile)
-    .then((snapshot) => loadPython(snapshot, stdlib));
-  const [py, files, zip] = await Promise.all([python, numpyFiles, archive]);
-  await installNumpy(py, files);
-  py.unpackArchive(zip, "zip");
+  const [snapshot, zip] = await Promise.all([importCoreScript().then(snapshotFile), archive]);
+  const py = (await restoredPython(snapshot, stdlib, numpyFiles, zip)) || (await initialisedPython(numpyFiles, zip));
   const api = py.pyimport("widgets.api");
   booted();
   keepForNextVisit(); // after the boot, off its critical path

@@ -301,7 +301,7 @@ def test_python_restored_from_the_snapshot_has_numpy_and_the_widgets_already_imp
 def test_on_a_slow_link_python_initialises_instead_of_downloading_the_snapshot(site, page, context):
     cdp = context.new_cdp_session(page)
     cdp.send("Network.enable")
-    rate = 10e6 / 8  # 10 Mbit/s, where 4 MB of snapshot cost more than the CPU it saves
+    rate = 10e6 / 8  # 10 Mbit/s, where 6 MB of snapshot cost more than the CPU it saves
     cdp.send("Network.emulateNetworkConditions",
              {"offline": False, "latency": 40, "downloadThroughput": rate, "uploadThroughput": rate})
     requested = []

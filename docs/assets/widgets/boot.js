@@ -196,9 +196,10 @@ async function importCoreScript() {
   }
 }
 
-// The snapshot trades 4 MB of download for seconds of CPU (Python's initialisation, several
-// times longer on a phone or a busy machine): it pays from about 20 Mbit/s up, but not on a
-// slower link, nor when the reader's browser asks to save data. The link is judged by how fast
+// The snapshot trades 6 MB of download for seconds of CPU (Python's initialisation and the
+// imports of numpy and the widgets, several times longer on a phone or a busy machine): it pays
+// from about 20 Mbit/s up, but not on a slower link, nor when the reader's browser asks to save
+// data. The link is judged by how fast
 // Pyodide's glue came: it downloads beside the core and the standard library, so it gets about
 // a quarter of the link (measured: 2.4 Mbit/s on a 10 Mbit/s link, 10 on a 40 Mbit/s one).
 const SNAPSHOT_PAYS_ABOVE_MBIT = 5;

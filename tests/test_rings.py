@@ -1,6 +1,8 @@
 """The nested gimbal rings of gimbal-lock-lab and fourth-gimbal (widgets.gimbals.rings), against
 the chain of axes scipy gives: each ring a circle of its radius at right angles to its axis,
 each axle reaching the ring around it, each pin where the next axle is fixed."""
+import re
+
 import numpy as np
 import pytest
 from hypothesis import assume, given, settings
@@ -103,3 +105,13 @@ def test_each_part_of_a_ring_is_classed_by_its_axis_and_marked_only_when_locked(
         for part, classes in parts.items():
             expected = [*classes, f"gl-{axis}", *(["gl-locked"] if locked[k] else [])]
             assert svg[f"ring{k + 1}-{part}"]["class"].split() == expected
+
+
+@pytest.mark.parametrize("name", CHAINS)
+def test_the_pins_and_labels_are_written_with_two_decimals(name):
+    axes = CHAINS[name][1]
+    svg = drawn(name, [30.0, 45.0, 20.0, 40.0][:len(axes)], 35.0, 20.0)[0]
+    for k in range(1, len(axes) + 1):
+        for part, keys in (("pin", ("cx", "cy")), ("label", ("x", "y"))):
+            for key in keys:
+                assert re.fullmatch(r"-?\d+\.\d\d", svg[f"ring{k}-{part}"][key]), (k, part, key)

@@ -71,3 +71,11 @@ def test_a_label_point_is_written_to_the_hundredth_of_a_pixel():
     unit = 320.0 / 2.9
     assert View(0.0, 0.0).point((0.0, 1.0, 0.0)) == {"x": f"{160.0 + unit:.2f}", "y": "160.00"} == {"x": "270.34", "y": "160.00"}
     assert View(0.0, 0.0).point((0.0, 0.0, 1.0)) == {"x": "160.00", "y": f"{160.0 - unit:.2f}"} == {"x": "160.00", "y": "49.66"}
+
+
+def test_a_line_is_written_to_the_hundredth_of_a_pixel():
+    # The same hand-computed view: from world +y (270.34, 160) to world +z (160, 49.66).
+    from widgets.projection import View
+
+    assert View(0.0, 0.0).segment((0.0, 1.0, 0.0), (0.0, 0.0, 1.0)) == {"x1": "270.34", "y1": "160.00",
+                                                                          "x2": "160.00", "y2": "49.66"}

@@ -213,9 +213,8 @@ function writeNumpyFiles(py, image) {
 // loaded each with a handle (Emscripten's dso struct, in Python's memory and so in the snapshot),
 // in which Emscripten records where it put the library's memory and functions: given the same
 // handle after the restore, it instantiates the library at the same addresses. Then numpy and the
-// widgets imported and called, and garbage collected.
-// Only .gz files are written beside Pyodide's: a snapshot.bin of an older setup, made on the
-// whole standard library, stays usable by a checkout that still boots from it.
+// widgets imported and called, and garbage collected. (Only .gz files are written beside
+// Pyodide's: a snapshot.bin of an older setup stays usable by a checkout that still boots from it.)
 const scratch = mkdtempSync(join(tmpdir(), "boot-assets-"));
 writeFileSync(`${scratch}/python_stdlib-site.zip`, stdlib);
 const py = await loadPyodide({ indexURL, stdLibURL: `${scratch}/python_stdlib-site.zip`, env: PYTHON_ENV, _makeSnapshot: true });

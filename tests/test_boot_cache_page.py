@@ -32,6 +32,9 @@ DAMAGE = """async (url) => {
     await cache.put(url, new Response(bytes, { headers: stored.headers }));
 }"""
 PUT = """async ([url, text]) => (await caches.open('gimbal-boot')).put(url, new Response(text))"""
+DROP = """async (url) => (await caches.open('gimbal-boot')).delete(url)"""
+JUDGEMENT = """async (url) => { const kept = await caches.match(url); return kept ? kept.text() : null; }"""
+RESTORED = "() => ArrayBuffer.isView(pyodide._api.config._loadSnapshot)"
 
 
 def inflated_sha256(built, name: str) -> str:
@@ -42,6 +45,12 @@ def inflated_sha256(built, name: str) -> str:
 def stored_url(server, built, name: str) -> str:
     """Where the boot cache keeps a file: its inflated name and the sha256 of its bytes."""
     return f"{server}/assets/pyodide/{name.removesuffix('.gz')}?sha256={inflated_sha256(built, name)}"
+
+
+def judged_url(server) -> str:
+    """Where the boot cache keeps whether the last visit that measured the link judged that the
+    snapshot pays."""
+    return f"{server}/assets/pyodide/snapshot-pays"
 
 
 def worker_of(page):
@@ -68,14 +77,14 @@ def test_a_revisit_downloads_none_of_the_files_the_first_visit_kept(site, page, 
     visit(page, server + ARTICLE["en"])
     assert set(KEPT[:4]) <= set(first)  # the snapshot too, if the link was judged fast
     kept = page.evaluate(CACHE_URLS)
-    assert kept == sorted(stored_url(server, built, name) for name in first)
-    for url in kept:  # the bytes as the worker used them, after decompression
+    assert kept == sorted([stored_url(server, built, name) for name in first] + [judged_url(server)])
+    for url in set(kept) - {judged_url(server)}:  # the bytes as the worker used them, after decompression
         assert page.evaluate(ENTRY_SHA256, url) == url.rsplit("=", 1)[1]
+    assert page.evaluate(JUDGEMENT, judged_url(server)) == str("snapshot.bin.gz" in first).lower()
     again = downloads(page)
     visit(page, server + ARTICLE["zh"])
     assert again == []
-    restored = worker_of(page).evaluate("() => ArrayBuffer.isView(pyodide._api.config._loadSnapshot)")
-    assert restored == ("snapshot.bin.gz" in first)  # a kept snapshot is used whatever the link
+    assert worker_of(page).evaluate(RESTORED) == ("snapshot.bin.gz" in first)  # kept: used whatever the link
 
 
 @pytest.mark.parametrize("name", KEPT)
@@ -89,15 +98,44 @@ def test_a_damaged_copy_is_dropped_and_the_reader_sees_no_error(site, page, serv
     assert page.evaluate(ENTRY_SHA256, url) != inflated_sha256(built, name)
     again = downloads(page)
     visit(page, server + ARTICLE["en"])  # the guard fails the test on any console error
-    if name == "snapshot.bin.gz":
-        # Nothing tells this visit how fast the link is (every other file was local): Python is
-        # initialised, and the damaged copy is gone.
-        assert again == []
-        assert url not in page.evaluate(CACHE_URLS)
-        assert not worker_of(page).evaluate("() => ArrayBuffer.isView(pyodide._api.config._loadSnapshot)")
-    else:
-        assert again == [name]  # only the damaged file, downloaded again and kept again
-        assert page.evaluate(ENTRY_SHA256, url) == inflated_sha256(built, name)
+    assert again == [name]  # only the damaged file, downloaded again and kept again
+    assert page.evaluate(ENTRY_SHA256, url) == inflated_sha256(built, name)
+    # Python restored from the snapshot: for the snapshot itself, the downloaded one (this visit's
+    # glue was local, so it went by the first visit's judgement of the link).
+    assert worker_of(page).evaluate(RESTORED)
+
+
+def test_a_reader_who_left_before_the_snapshot_was_kept_is_given_it_on_the_next_visit(site, page, server, built):
+    first = downloads(page)
+    visit(page, server + ARTICLE["en"])
+    if "snapshot.bin.gz" not in first:
+        pytest.skip("the link to this machine was judged too slow for the snapshot (a loaded machine)")
+    url = stored_url(server, built, "snapshot.bin.gz")
+    page.evaluate(DROP, url)  # every other file kept: the tab closed while the snapshot was being written
+    again = downloads(page)
+    visit(page, server + ARTICLE["en"])
+    assert again == ["snapshot.bin.gz"]
+    assert worker_of(page).evaluate(RESTORED)
+    assert page.evaluate(ENTRY_SHA256, url) == inflated_sha256(built, "snapshot.bin.gz")
+
+
+def test_a_link_judged_slow_is_remembered_by_a_visit_that_cannot_judge_it(site, page, context, server):
+    cdp = context.new_cdp_session(page)
+    cdp.send("Network.enable")
+    rate = 10e6 / 8  # 10 Mbit/s: the snapshot does not pay
+    cdp.send("Network.emulateNetworkConditions",
+             {"offline": False, "latency": 40, "downloadThroughput": rate, "uploadThroughput": rate})
+    first = downloads(page)
+    visit(page, server + ARTICLE["en"])
+    assert "snapshot.bin.gz" not in first
+    assert page.evaluate(JUDGEMENT, judged_url(server)) == "false"
+    # Unthrottled now, but the glue comes from the boot cache, so this visit cannot see the link.
+    cdp.send("Network.emulateNetworkConditions",
+             {"offline": False, "latency": 0, "downloadThroughput": -1, "uploadThroughput": -1})
+    again = downloads(page)
+    visit(page, server + ARTICLE["en"])
+    assert again == []
+    assert not worker_of(page).evaluate(RESTORED)
 
 
 def test_copies_from_another_build_are_dropped(site, page, server, built):
@@ -109,7 +147,8 @@ def test_copies_from_another_build_are_dropped(site, page, server, built):
     first = downloads(page)
     visit(page, server + ARTICLE["en"])
     assert "pyodide.asm.wasm.gz" in first
-    assert page.evaluate(CACHE_URLS) == sorted(stored_url(server, built, name) for name in first)
+    kept = sorted([stored_url(server, built, name) for name in first] + [judged_url(server)])
+    assert page.evaluate(CACHE_URLS) == kept
 
 
 def worker_starting_with(page, script: str):

@@ -105,15 +105,18 @@ async function storedFile(name) {
 
 // After a boot: each file it downloaded and checked, kept for the next visit (the core under the
 // wasm MIME type, for compileStreaming), and any copy of a file no longer in boot.json dropped.
-// Storage that is full or refused only means the next visit downloads again.
+// Storage that is full or refused only means the next visit downloads again. The snapshot goes
+// first, then the core: a reader who leaves before the end has kept what saves the most CPU.
+const KEPT_FIRST = [SNAPSHOT_GZ, CORE_GZ];
+const keptRank = (name) => (KEPT_FIRST.includes(name) ? KEPT_FIRST.indexOf(name) : KEPT_FIRST.length);
 async function keepForNextVisit() {
   const cache = await bootCache;
   try {
     if (!cache || !downloaded.size) return;
     const hashes = await bootHashes;
-    const current = new Set(Object.entries(hashes).map(([name, hash]) => storedURL(name, hash)));
+    const current = new Set(Object.entries(hashes).map(([name, hash]) => storedURL(name, hash)).concat(JUDGED_URL));
     await Promise.all((await cache.keys()).filter((r) => !current.has(r.url)).map((r) => cache.delete(r)));
-    for (const [name, bytes] of downloaded) {
+    for (const [name, bytes] of [...downloaded].sort(([a], [b]) => keptRank(a) - keptRank(b))) {
       const type = name === CORE_GZ ? "application/wasm" : "application/octet-stream";
       await cache.put(storedURL(name, hashes[name]), new Response(bytes, { headers: { "content-type": type } }));
     }
@@ -202,20 +205,43 @@ async function importCoreScript() {
 // data. The link is judged by how fast
 // Pyodide's glue came: it downloads beside the core and the standard library, so it gets about
 // a quarter of the link (measured: 2.4 Mbit/s on a 10 Mbit/s link, 10 on a 40 Mbit/s one).
+// A visit whose glue came from the boot cache cannot judge the link: it goes by the judgement
+// of the last visit that could, kept in the boot cache. (Without it, a reader who left before
+// the snapshot was kept, or whose kept copy was dropped, would never be given one again.)
 const SNAPSHOT_PAYS_ABOVE_MBIT = 5;
-function snapshotPays() {
+const JUDGED_URL = `${indexURL}snapshot-pays`;
+async function snapshotPays() {
   if (navigator.connection && navigator.connection.saveData) return false;
   const [glue] = performance.getEntriesByName(`${indexURL}pyodide.asm.js.gz`);
-  if (!glue) return false;
+  if (!glue) return lastJudgement();
   if (!glue.transferSize) return true; // from the HTTP cache
   const seconds = Math.max(glue.responseEnd - glue.responseStart, 1) / 1000;
-  return (glue.encodedBodySize * 8) / seconds / 1e6 > SNAPSHOT_PAYS_ABOVE_MBIT;
+  const pays = (glue.encodedBodySize * 8) / seconds / 1e6 > SNAPSHOT_PAYS_ABOVE_MBIT;
+  judge(pays);
+  return pays;
+}
+
+async function lastJudgement() {
+  try {
+    const kept = await (await bootCache)?.match(JUDGED_URL);
+    return Boolean(kept) && (await kept.text()) === "true";
+  } catch {
+    return false;
+  }
+}
+
+async function judge(pays) {
+  try {
+    await (await bootCache)?.put(JUDGED_URL, new Response(String(pays)));
+  } catch {
+    // storage refused: the next visit that downloads the glue judges again
+  }
 }
 
 // The snapshot from the boot cache whenever it is there (local bytes: restoring then beats
 // initialising on any link), else downloaded only when it pays.
 async function snapshotFile() {
-  return (await storedFile(SNAPSHOT_GZ)) || (snapshotPays() ? downloadedFile(SNAPSHOT_GZ) : null);
+  return (await storedFile(SNAPSHOT_GZ)) || ((await snapshotPays()) ? downloadedFile(SNAPSHOT_GZ) : null);
 }
 
 // The snapshot file's parts (its layout is described in scripts/make_boot_assets.mjs): the
@@ -391,7 +417,7 @@ async function restoredPython(file, stdlib, numpyFiles, zip) {
     // a snapshot this Pyodide cannot use: dropped below
   }
   downloaded.delete(SNAPSHOT_GZ);
-  await dropStored(SNAPSHOT_GZ);
+  await Promise.all([dropStored(SNAPSHOT_GZ), judge(false)]); // this browser may never use one
   return null;
 }
 

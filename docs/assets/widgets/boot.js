@@ -115,11 +115,14 @@ async function keepForNextVisit() {
     if (!cache || !downloaded.size) return;
     const hashes = await bootHashes;
     const current = new Set(Object.entries(hashes).map(([name, hash]) => storedURL(name, hash)).concat(JUDGED_URL));
-    await Promise.all((await cache.keys()).filter((r) => !current.has(r.url)).map((r) => cache.delete(r)));
-    for (const [name, bytes] of [...downloaded].sort(([a], [b]) => keptRank(a) - keptRank(b))) {
+    // All at once, as Blobs: the browser then reads them without this thread, which is busy with
+    // the widgets' first calls.
+    const puts = Promise.allSettled([...downloaded].sort(([a], [b]) => keptRank(a) - keptRank(b)).map(([name, bytes]) => {
       const type = name === CORE_GZ ? "application/wasm" : "application/octet-stream";
-      await cache.put(storedURL(name, hashes[name]), new Response(bytes, { headers: { "content-type": type } }));
-    }
+      return cache.put(storedURL(name, hashes[name]), new Response(new Blob([bytes], { type })));
+    }));
+    const stale = (await cache.keys()).filter((r) => !current.has(r.url));
+    await Promise.allSettled([puts, ...stale.map((r) => cache.delete(r))]);
   } catch {
     // quota exceeded or storage refused: the reader loses nothing but the next visit's head start
   } finally {
@@ -239,9 +242,9 @@ async function judge(pays) {
 }
 
 // The snapshot from the boot cache whenever it is there (local bytes: restoring then beats
-// initialising on any link), else downloaded only when it pays.
-async function snapshotFile() {
-  return (await storedFile(SNAPSHOT_GZ)) || ((await snapshotPays()) ? downloadedFile(SNAPSHOT_GZ) : null);
+// initialising on any link), else downloaded only when it pays (judged once the glue came).
+async function snapshotFile(stored, glue) {
+  return (await stored) || ((await glue, await snapshotPays()) ? downloadedFile(SNAPSHOT_GZ) : null);
 }
 
 // The snapshot file's parts (its layout is described in scripts/make_boot_assets.mjs): the
@@ -441,7 +444,9 @@ async function bootPython() {
   const numpyFiles = afterCore.then(() => checkedFile("numpy-files.gz"));
   const archive = afterCore.then(() => fetchBytes(widgetsURL));
   importScripts(`${indexURL}pyodide.js`);
-  const [snapshot, zip] = await Promise.all([importCoreScript().then(snapshotFile), archive]);
+  const glue = importCoreScript();
+  const snapshotRead = snapshotFile(storedFile(SNAPSHOT_GZ), glue); // a kept one is read while the glue runs
+  const [snapshot, zip] = await Promise.all([snapshotRead, archive, glue]);
   const py = (await restoredPython(snapshot, stdlib, numpyFiles, zip)) || (await initialisedPython(numpyFiles, zip));
   const api = py.pyimport("widgets.api");
   booted();

@@ -436,12 +436,13 @@ async function initialisedPython(numpyFiles, zip) {
 // Python with numpy and the widgets package: resolves to `widgets.api`'s PyProxy and Pyodide.
 async function bootPython() {
   // Python's core, its glue and the standard library first: they are the critical path. numpy's
-  // files follow once those are in, and download while Python initialises.
+  // files follow once those are in, and download while Python initialises (a kept copy is read
+  // at once: it takes nothing from the link).
   const core = compiledCore();
   const stdlib = checkedFile("python_stdlib-site.zip.gz");
   const booted = routePyodideFetches(core, stdlib);
   const afterCore = Promise.all([core, stdlib]);
-  const numpyFiles = afterCore.then(() => checkedFile("numpy-files.gz"));
+  const numpyFiles = storedFile("numpy-files.gz").then((kept) => kept || afterCore.then(() => downloadedFile("numpy-files.gz")));
   const archive = afterCore.then(() => fetchBytes(widgetsURL));
   importScripts(`${indexURL}pyodide.js`);
   const glue = importCoreScript();

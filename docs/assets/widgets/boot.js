@@ -244,7 +244,10 @@ async function judge(pays) {
 // The snapshot from the boot cache whenever it is there (local bytes: restoring then beats
 // initialising on any link), else downloaded only when it pays (judged once the glue came).
 async function snapshotFile(stored, glue) {
-  return (await stored) || ((await glue, await snapshotPays()) ? downloadedFile(SNAPSHOT_GZ) : null);
+  const kept = await stored;
+  if (kept) return kept;
+  await glue;
+  return (await snapshotPays()) ? downloadedFile(SNAPSHOT_GZ) : null;
 }
 
 // The snapshot file's parts (its layout is described in scripts/make_boot_assets.mjs): the
@@ -403,8 +406,7 @@ async function fetchBytes(url) {
 // Python restored from the snapshot, with numpy and the widgets already imported (several times
 // faster than initialising it and importing them), when it came and checks out, and only on the
 // trimmed standard library it was made with, with numpy's files, and with the widgets it imported
-// (a site built after a change to widgets/ without setup's `make` has others); otherwise null. A
-// snapshot that fails is not kept for the next visit.
+// (a site built after a change to widgets/ without setup's `make` has others); otherwise null.
 async function restoredPython(file, stdlib, numpyFiles, zip) {
   if (!file || !(await stdlib)) return null;
   try {
@@ -416,12 +418,17 @@ async function restoredPython(file, stdlib, numpyFiles, zip) {
     await restoreLibraries(py, libraries, memory);
     py.unpackArchive(zip, "zip");
     if (await sameWidgets(py, widgets)) return py;
+    await forget(); // another build's widgets: the next build's snapshot will do
   } catch {
-    // a snapshot this Pyodide cannot use: dropped below
+    await Promise.all([forget(), judge(false)]); // this browser cannot use one: none is downloaded again
   }
-  downloaded.delete(SNAPSHOT_GZ);
-  await Promise.all([dropStored(SNAPSHOT_GZ), judge(false)]); // this browser may never use one
   return null;
+}
+
+// A snapshot that was not used is not kept for the next visit.
+async function forget() {
+  downloaded.delete(SNAPSHOT_GZ);
+  await dropStored(SNAPSHOT_GZ);
 }
 
 // Python initialised the ordinary way, numpy installed, the widgets unpacked; an error here is
@@ -442,7 +449,8 @@ async function bootPython() {
   const stdlib = checkedFile("python_stdlib-site.zip.gz");
   const booted = routePyodideFetches(core, stdlib);
   const afterCore = Promise.all([core, stdlib]);
-  const numpyFiles = storedFile("numpy-files.gz").then((kept) => kept || afterCore.then(() => downloadedFile("numpy-files.gz")));
+  const numpyFiles = storedFile("numpy-files.gz")
+    .then((kept) => kept || afterCore.then(() => downloadedFile("numpy-files.gz")));
   const archive = afterCore.then(() => fetchBytes(widgetsURL));
   importScripts(`${indexURL}pyodide.js`);
   const glue = importCoreScript();

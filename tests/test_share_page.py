@@ -61,6 +61,8 @@ def random_state(rng) -> dict:
 
 def test_a_link_with_a_random_valid_state_loads_it_and_the_snippet_reproduces_it(page, site, lang):
     rng = random.Random(f"share-{lang}")
+    held = []  # the worker's widgets.zip, held so that Python cannot go live before the checks below
+    page.route("**/widgets.zip", held.append)
     for attempt in range(2):
         state = random_state(rng)
         page.goto(site.url + link(lang, {f"{ID}.{k}": str(v) for k, v in state.items()}), wait_until="commit")
@@ -69,6 +71,12 @@ def test_a_link_with_a_random_valid_state_loads_it_and_the_snippet_reproduces_it
         page.wait_for_selector(f'{WIDGET}[data-state="loading"]')
         assert widget.locator('[data-role="message"]').text_content() == messages("frame-explorer", lang)["status-linked"]
         assert_shows_oracle(widget, START)
+        for _ in range(500):  # the worker asks for it once the core is in
+            if held:
+                break
+            page.wait_for_timeout(20)
+        assert held, "the worker never requested widgets.zip"
+        held.pop().continue_()
         wait_state(page, "ready")
         settle(page)
         assert_shows_oracle(widget, state)

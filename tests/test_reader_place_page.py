@@ -84,8 +84,25 @@ def test_language_switch_keeps_the_section(site, page, lang, other):
     assert_at_top(page, "appendix", f"{other} -> {lang} by a link")
 
 
+def search_worker_done(page):
+    """Call before the page loads; returns a test that Material's search worker has its scripts.
+    The worker imports lunr's scripts after the load event, and leaving while they are in flight
+    aborts them, which the guard would rightly count as a failed request."""
+    pending, finished = set(), set()
+    page.on("request", lambda r: pending.add(r.url))
+    page.on("requestfinished", lambda r: (pending.discard(r.url), finished.add(r.url)))
+    page.on("requestfailed", lambda r: pending.discard(r.url))
+    return lambda: not pending and any(u.endswith("/lunr.multi.min.js") for u in finished)
+
+
 def test_language_switch_works_without_widgets_on_a_text_page(site, page):
+    done = search_worker_done(page)
     page.goto(site.url + "/en/")
+    for _ in range(200):
+        if done():
+            break
+        page.wait_for_timeout(50)
+    assert done(), "Material's search worker never finished loading lunr"
     assert page.locator("[data-widget]").count() == 0
     page.locator(".md-header .md-select").hover()
     link = page.locator('.md-header a.md-select__link[hreflang="zh"]')

@@ -67,7 +67,7 @@ def show_every_block(page):
     """Render the whole article at once, as a reader scrolling through it would see each part:
     off-screen blocks are otherwise skipped (content-visibility), so innerText, layout and a
     full-page screenshot would leave them out."""
-    page.add_style_tag(content=".md-content__inner > * { content-visibility: visible !important; }")
+    page.add_style_tag(content=".md-content__inner * { content-visibility: visible !important; }")
 
 
 def rendered_text(page, selector: str) -> str:

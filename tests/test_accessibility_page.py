@@ -1,5 +1,8 @@
 """axe-core on every page, both languages, light and dark: no serious or critical violation."""
+import re
+
 import pytest
+from playwright.sync_api import expect
 
 from tests.conftest import ROOT
 
@@ -35,4 +38,5 @@ def test_sliders_are_operable_and_announced_in_the_page_language(site, page):
     assert outline != "none"  # a visible focus ring
     matrix = page.locator('[data-widget="frame-explorer"] [data-matrix="E"]').first
     caption = page.locator(f'#{matrix.get_attribute("aria-labelledby")}')
-    assert caption.inner_text().startswith("E = R")  # named by its caption
+    caption.scroll_into_view_if_needed()  # read as a reader sees it: on screen, no longer skipped
+    expect(caption).to_have_text(re.compile(r"^E = R"), use_inner_text=True)  # named by its caption

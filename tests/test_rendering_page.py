@@ -1,0 +1,41 @@
+"""How the long article renders at load (rendering.css): the parts off screen are skipped by
+content-visibility, but no form field is ever inside a skipped part. Chrome's autofill asks
+whether every field is focusable once the page has parsed, and a field in a skipped part makes
+Chrome style and lay out that part there and then, one widget after another."""
+import pytest
+
+from tests.pages import ARTICLE
+
+pytestmark = pytest.mark.page
+
+# For each field: the nearest ancestor whose content-visibility is `auto`, if any.
+FIELDS = """() => [...document.querySelectorAll('.md-content__inner :is(input, select, textarea)')].map(f => {
+  let skipped = null;
+  for (let a = f.parentElement; a && !a.classList.contains('md-content__inner'); a = a.parentElement)
+    if (getComputedStyle(a).contentVisibility === 'auto') skipped = a.className || a.tagName;
+  return { field: `${f.tagName} ${f.type} ${f.name}`, widget: f.closest('[data-widget]').dataset.widget, skipped };
+})"""
+
+# For each widget: how many of its parts are skipped while off screen.
+SKIPPED_PARTS = """() => [...document.querySelectorAll('[data-widget]')].map(w =>
+  [w.dataset.widget, [...w.querySelectorAll('*')].filter(e => getComputedStyle(e).contentVisibility === 'auto').length])"""
+
+
+@pytest.mark.parametrize("lang", ARTICLE)
+def test_no_form_field_is_inside_a_part_that_content_visibility_skips(site, page, lang):
+    site.open(ARTICLE[lang])
+    fields = page.evaluate(FIELDS)
+    assert len(fields) >= 70, fields  # every widget's sliders, number fields and selects
+    assert [f for f in fields if f["skipped"]] == []
+
+
+@pytest.mark.parametrize("lang", ARTICLE)
+def test_each_widget_still_skips_its_figures_and_readouts_off_screen(site, page, lang):
+    site.open(ARTICLE[lang])
+    parts = page.evaluate(SKIPPED_PARTS)
+    assert len(parts) == 17
+    assert [name for name, skipped in parts if skipped == 0] == []
+    # And the article's own blocks around them are skipped too.
+    blocks = page.evaluate("""() => [...document.querySelectorAll('.md-content__inner > :not(.gl-widget, .gl-engine)')]
+      .filter(b => getComputedStyle(b).contentVisibility === 'auto').length""")
+    assert blocks >= 100

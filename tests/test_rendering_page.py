@@ -1,7 +1,8 @@
 """How the long article renders at load (rendering.css): the parts off screen are skipped by
 content-visibility, but no form field is ever inside a skipped part. Chrome's autofill asks
 whether every field is focusable once the page has parsed, and a field in a skipped part makes
-Chrome style and lay out that part there and then, one widget after another."""
+Chrome style and lay out that part there and then, one widget after another. Nor does the first
+screen move while the page loads."""
 import pytest
 
 from tests.pages import ARTICLE
@@ -15,6 +16,12 @@ FIELDS = """() => [...document.querySelectorAll('.md-content__inner :is(input, s
     if (getComputedStyle(a).contentVisibility === 'auto') skipped = a.className || a.tagName;
   return { field: `${f.tagName} ${f.type} ${f.name}`, widget: f.closest('[data-widget]').dataset.widget, skipped };
 })"""
+
+# Every layout shift until the widgets are live, with the elements it moved.
+SHIFTS = """window.__shifts = [];
+new PerformanceObserver(list => { for (const e of list.getEntries()) __shifts.push({
+  value: e.value, moved: e.sources.map(s => s.node && s.node.nodeType === 1 ? s.node.className : String(s.node && s.node.nodeName)),
+}); }).observe({ type: 'layout-shift', buffered: true });"""
 
 # For each widget: how many of its parts are skipped while off screen.
 SKIPPED_PARTS = """() => [...document.querySelectorAll('[data-widget]')].map(w =>
@@ -39,3 +46,13 @@ def test_each_widget_still_skips_its_figures_and_readouts_off_screen(site, page,
     blocks = page.evaluate("""() => [...document.querySelectorAll('.md-content__inner > :not(.gl-widget, .gl-engine)')]
       .filter(b => getComputedStyle(b).contentVisibility === 'auto').length""")
     assert blocks >= 100
+
+
+@pytest.mark.parametrize("lang", ARTICLE)
+def test_the_first_screen_does_not_move_while_it_loads(site, page, lang):
+    page.add_init_script(SHIFTS)
+    site.open(ARTICLE[lang])
+    shifts = page.evaluate("__shifts")
+    assert [s for s in shifts if any("gl-widget" in m for m in s["moved"])] == []
+    # What moves is small: the engine's status folding to a dot, a web font's swap.
+    assert sum(s["value"] for s in shifts) < 0.05, shifts

@@ -81,6 +81,15 @@ def geometry(state: dict, key: str) -> dict:
     return {a: v for a, v in state["svg"][key][0].items() if a not in ("data-svg", "class")}
 
 
+def snapshot_judgement(page):
+    """What the boot cache keeps of the link's last judgement (does the snapshot pay?): "true",
+    "false", or None."""
+    return page.evaluate("""async () => {
+        const kept = await caches.match(new URL('/assets/pyodide/snapshot-pays', location.href).href);
+        return kept ? kept.text() : null;
+    }""")
+
+
 def engine(page):
     """The page's one status of its Python engine (its text, retry button and messages)."""
     return page.locator('[data-role="engine"]')

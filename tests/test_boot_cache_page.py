@@ -7,7 +7,7 @@ import hashlib
 import pytest
 
 from tests.conftest import wait_state
-from tests.pages import ARTICLE, expected_matrices, matrices
+from tests.pages import ARTICLE, expected_matrices, matrices, snapshot_judgement
 
 pytestmark = pytest.mark.page
 START = {"order": "xyz", "frame": "intrinsic", "a1": 30.0, "a2": 90.0, "a3": 20.0}
@@ -33,7 +33,6 @@ DAMAGE = """async (url) => {
 }"""
 PUT = """async ([url, text]) => (await caches.open('gimbal-boot')).put(url, new Response(text))"""
 DROP = """async (url) => (await caches.open('gimbal-boot')).delete(url)"""
-JUDGEMENT = """async (url) => { const kept = await caches.match(url); return kept ? kept.text() : null; }"""
 RESTORED = "() => ArrayBuffer.isView(pyodide._api.config._loadSnapshot)"
 
 
@@ -80,7 +79,7 @@ def test_a_revisit_downloads_none_of_the_files_the_first_visit_kept(site, page, 
     assert kept == sorted([stored_url(server, built, name) for name in first] + [judged_url(server)])
     for url in set(kept) - {judged_url(server)}:  # the bytes as the worker used them, after decompression
         assert page.evaluate(ENTRY_SHA256, url) == url.rsplit("=", 1)[1]
-    assert page.evaluate(JUDGEMENT, judged_url(server)) == str("snapshot.bin.gz" in first).lower()
+    assert snapshot_judgement(page) == str("snapshot.bin.gz" in first).lower()
     again = downloads(page)
     visit(page, server + ARTICLE["zh"])
     assert again == []
@@ -128,7 +127,7 @@ def test_a_link_judged_slow_is_remembered_by_a_visit_that_cannot_judge_it(site, 
     first = downloads(page)
     visit(page, server + ARTICLE["en"])
     assert "snapshot.bin.gz" not in first
-    assert page.evaluate(JUDGEMENT, judged_url(server)) == "false"
+    assert snapshot_judgement(page) == "false"
     # Unthrottled now, but the glue comes from the boot cache, so this visit cannot see the link.
     cdp.send("Network.emulateNetworkConditions",
              {"offline": False, "latency": 0, "downloadThroughput": -1, "uploadThroughput": -1})

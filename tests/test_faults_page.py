@@ -6,7 +6,7 @@ import json
 import pytest
 
 from tests.conftest import wait_state
-from tests.pages import ARTICLE, engine, engine_said, expected_matrices, matrices, settle
+from tests.pages import ARTICLE, engine, engine_said, expected_matrices, matrices, settle, snapshot_judgement
 
 pytestmark = pytest.mark.page
 START = {"order": "xyz", "frame": "intrinsic", "a1": 30.0, "a2": 90.0, "a3": 20.0}
@@ -223,14 +223,6 @@ def test_without_a_usable_boot_accelerator_python_boots_without_it(site, page, g
         pytest.skip("the link to this machine was judged too slow for the snapshot (a loaded machine)")
 
 
-def judgement(page):
-    """What the boot cache keeps of the link's last judgement (does the snapshot pay?), or None."""
-    return page.evaluate("""async () => {
-        const kept = await caches.match(new URL('/assets/pyodide/snapshot-pays', location.href).href);
-        return kept ? kept.text() : null;
-    }""")
-
-
 def restored(page) -> bool:
     worker = next(w for w in page.workers if "widgets/worker.js" in w.url)
     return worker.evaluate("() => ArrayBuffer.isView(pyodide._api.config._loadSnapshot)")
@@ -259,7 +251,7 @@ def test_a_snapshot_of_other_widgets_sources_is_not_used(site, page, guard):
     assert not restored(page)
     if "snapshot.bin.gz" not in requested:
         pytest.skip("the link to this machine was judged too slow for the snapshot (a loaded machine)")
-    assert judgement(page) == "true"  # the build's fault, not the browser's: the next build's will do
+    assert snapshot_judgement(page) == "true"  # the build's fault, not the browser's: the next build's will do
 
 
 def test_a_snapshot_whose_libraries_would_load_elsewhere_is_not_used(built, site, page, guard):
@@ -292,7 +284,7 @@ def test_a_snapshot_whose_libraries_would_load_elsewhere_is_not_used(built, site
     assert not restored(page)
     if "snapshot.bin.gz" not in requested:
         pytest.skip("the link to this machine was judged too slow for the snapshot (a loaded machine)")
-    assert judgement(page) == "false"  # this browser cannot use it: a later visit does not download it
+    assert snapshot_judgement(page) == "false"  # this browser cannot use it: a later visit does not download it
 
 
 def test_python_restored_from_the_snapshot_has_numpy_and_the_widgets_already_imported(site, page):

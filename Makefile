@@ -43,7 +43,7 @@ $(NODE): package.json package-lock.json
 	npm ci --no-audit --no-fund
 
 # The trimmed standard library and numpy follow the imports of the widgets: a widget change remakes them.
-# The site group holds zopfli, which compresses them.
+# The site group holds zstandard, which compresses them; zstd's decoder comes from npm.
 $(PYODIDE): $(SITE) $(NODE) scripts/fetch_pyodide.py scripts/make_boot_assets.mjs .venv/bin/python $(wildcard widgets/*.py)
 	$(PY) scripts/fetch_pyodide.py
 	touch $@

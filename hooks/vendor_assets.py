@@ -1,20 +1,21 @@
 """Copy the vendored runtime into the built site: Pyodide + numpy, KaTeX's CSS and fonts,
-the widgets package as a zip, and the licences that travel with them.
+the widgets package as a zip, zstd's decoder, and the licences that travel with them.
 
 A missing file or a numpy wheel whose sha256 differs from Pyodide's lockfile fails the build.
-The worker boots from the accelerators (docs/assets/widgets/boot.js), each gzipped at setup;
-boot.json holds the sha256 of each one's bytes after decompression, which the worker checks.
+The worker boots from the accelerators (docs/assets/widgets/boot.js), each compressed with zstd
+at setup; boot.json holds the sha256 of each one's bytes after decompression, and of the decoder,
+which the worker checks.
 The site serves the trimmed wheel that scripts/make_boot_assets.mjs derives from the checked
 one, under the lockfile it writes beside it (site-lock.json), which names it with its sha256
 for Pyodide to check in the browser; the build checks that sha256 too.
 """
-import gzip
 import hashlib
 import json
 import shutil
 import zipfile
 from pathlib import Path
 
+import zstandard
 from mkdocs.exceptions import PluginError
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -23,8 +24,9 @@ KATEX = ROOT / "node_modules" / "katex"
 CORE = ("pyodide.js", "pyodide.asm.js", "pyodide.asm.wasm", "python_stdlib.zip")
 # Made by scripts/make_boot_assets.mjs; the worker uses each only if its hash is in boot.json,
 # and otherwise the upstream file (CORE) or, for the last two, none.
-ACCELERATORS = ("pyodide.asm.wasm.gz", "pyodide.asm.js.gz", "python_stdlib-site.zip.gz", "snapshot.bin.gz",
-                "numpy-files.gz")
+ACCELERATORS = ("pyodide.asm.wasm.zst", "pyodide.asm.js.zst", "python_stdlib-site.zip.zst", "snapshot.bin.zst",
+                "numpy-files.zst")
+DECODER = "zstd-decoder.wasm"  # zstddec's build of zstd's decoder (scripts/fetch_pyodide.py)
 WHEELS = ("numpy",)
 # Fixed timestamp so the zip's bytes depend only on the sources.
 ZIP_DATE = (2024, 1, 1, 0, 0, 0)
@@ -42,8 +44,8 @@ def sha256(path: Path) -> str:
 
 
 def inflated_sha256(path: Path) -> str:
-    """The sha256 of a .gz file's content: what the worker uses, and checks."""
-    return hashlib.sha256(gzip.decompress(path.read_bytes())).hexdigest()
+    """The sha256 of a .zst file's content: what the worker uses, and checks."""
+    return hashlib.sha256(zstandard.ZstdDecompressor().decompress(path.read_bytes())).hexdigest()
 
 
 def checked(wheel: Path, want: str, lockfile: str) -> Path:
@@ -87,12 +89,14 @@ def on_post_build(config):
     assets = _site_root / "assets"
     pyodide = assets / "pyodide"
     pyodide.mkdir(parents=True, exist_ok=True)
-    for name in CORE + ACCELERATORS:
+    for name in CORE + ACCELERATORS + (DECODER,):
         shutil.copy2(require(PYODIDE / name), pyodide / name)
     (pyodide / "pyodide-lock.json").write_text(json.dumps(site_lockfile(pyodide)), encoding="utf-8")
     digests = {name: inflated_sha256(pyodide / name) for name in ACCELERATORS}
+    digests[DECODER] = sha256(pyodide / DECODER)
     (pyodide / "boot.json").write_text(json.dumps(digests), encoding="utf-8")
     shutil.copy2(ROOT / "licenses" / "pyodide-MPL-2.0.txt", pyodide / "LICENSE.txt")
+    shutil.copy2(require(ROOT / "node_modules" / "zstddec" / "LICENSE"), pyodide / "zstd-decoder-LICENSE.txt")
     katex = assets / "katex"
     shutil.copytree(require(KATEX / "dist" / "katex.min.css").parent / "fonts", katex / "fonts",
                     dirs_exist_ok=True)

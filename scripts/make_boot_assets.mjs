@@ -1,10 +1,12 @@
 // What makes the browser's Python boot fast, made once at setup, in Node, by the same Pyodide:
-// Each file the browser fetches is gzip compressed (.gz; DecompressionStream inflates it with
-// no decoder of ours), so that a host that compresses nothing costs no more bytes:
-// - python_stdlib-site.zip.gz: the standard library trimmed to the modules that Pyodide's start-up,
+// Each file the browser fetches is compressed, so that a host that compresses nothing costs no
+// more bytes: this script writes it gzipped (name.gz; Node 20 has no zstd), and
+// scripts/fetch_pyodide.py recompresses it as zstd (name.zst), which the worker inflates with
+// zstd's own decoder in WebAssembly. As served:
+// - python_stdlib-site.zip.zst: the standard library trimmed to the modules that Pyodide's start-up,
 //   its package loader, numpy and every widget import (traced below), as bytecode (Pyodide
-//   ships sources, compiled at each import); the zip stores them, the gzip compresses;
-// - snapshot.bin.gz: a memory snapshot of Python initialised on that standard library, with numpy
+//   ships sources, compiled at each import); the zip stores them, zstd compresses;
+// - snapshot.bin.zst: a memory snapshot of Python initialised on that standard library, with numpy
 //   and every widget imported and each widget called once, and the list of numpy's extension
 //   modules (dynamic libraries) loaded when it was taken, which the worker instantiates again at
 //   the same addresses after the restore (docs/assets/widgets/boot.js, restoreLibraries);
@@ -13,12 +15,12 @@
 //   Pyodide unpacks and instantiates every file of a wheel;
 // - site-lock.json: the site's lockfile, naming that wheel with its sha256 for Pyodide's
 //   integrity check (hooks/vendor_assets.py serves it once the upstream wheel checks out);
-// - numpy-files.gz: numpy as imported: that wheel's compiled modules, and the numpy modules the
+// - numpy-files.zst: numpy as imported: that wheel's compiled modules, and the numpy modules the
 //   trace saw imported as bytecode (the wheel ships only sources, and compiling them was most
 //   of `import numpy` in the browser), which the worker writes straight into Python's file
 //   system: unpacking the wheel in Python took longer than anything else after the restore.
 //   The wheel is then not downloaded at all;
-// - pyodide.asm.wasm.gz and pyodide.asm.js.gz: Pyodide's core and glue, compressed;
+// - pyodide.asm.wasm.zst and pyodide.asm.js.zst: Pyodide's core and glue, compressed;
 // - stdlib-site.json (not served): every module the trace saw imported, for the test that
 //   fails when a widget imports one the trimmed standard library leaves out.
 // Python runs as `python -OO` (no docstrings, no asserts) in the snapshot and in every boot of
@@ -128,7 +130,7 @@ writeFileSync(`${dir}/site-lock.json`, JSON.stringify(siteLock));
 // numpy as the trace saw it imported: the trimmed wheel's metadata and compiled modules, and each
 // numpy module that was imported as unchecked-hash bytecode in its source's place (Python loads
 // such a sourceless .pyc as the module; compiling the sources was most of `import numpy` in the
-// browser), none of the sources. Layout, gzip-compressed: u32 LE length of a JSON list of
+// browser), none of the sources. Layout, before compression: u32 LE length of a JSON list of
 // [path relative to site-packages, size], that list, then the files' bytes in its order.
 // docs/assets/widgets/boot.js (writeFiles) writes them into Python's file system.
 const files = probe.runPython(`

@@ -12,6 +12,7 @@ from pathlib import Path
 from urllib.parse import urlsplit
 
 import pytest
+import zstandard
 from hypothesis import Phase, settings
 
 # A loaded 2-core machine makes timings meaningless; a fixed seed keeps CI reproducible.
@@ -39,6 +40,13 @@ def pytest_collection_modifyitems(items):
 
 
 ROOT = Path(__file__).resolve().parent.parent
+
+
+def unzstd(data: bytes) -> bytes:
+    """A boot file's content, read by zstd's reference decoder (the zstandard package)."""
+    return zstandard.ZstdDecompressor().decompress(data)
+
+
 # Flags for Debian's Chromium on a machine with no network (see design notes).
 CHROMIUM_FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
                   "--disable-component-update", "--disable-sync", "--no-first-run"]

@@ -5,7 +5,7 @@ import json
 import subprocess
 import sys
 
-from tests.conftest import ROOT
+from tests.conftest import ROOT, unzstd
 
 TRACE = ROOT / "vendor" / "pyodide" / "stdlib-site.json"
 
@@ -39,12 +39,20 @@ def test_every_module_the_widgets_import_is_in_the_trace_the_site_was_trimmed_to
 
 
 def test_the_boot_files_are_smaller_than_gzip_9_would_make_them():
-    # zopfli (scripts/fetch_pyodide.py) writes gzip that any inflater reads, in fewer bytes than
-    # the best level of zlib's own deflate; the two smaller files stand for all five.
+    # zstd (scripts/fetch_pyodide.py) in fewer bytes than the best level of zlib's deflate; the
+    # two smaller files stand for all five.
     import gzip
-    import zlib
 
-    for name in ("pyodide.asm.js.gz", "python_stdlib-site.zip.gz"):
+    for name in ("pyodide.asm.js.zst", "python_stdlib-site.zip.zst"):
         packed = (ROOT / "vendor" / "pyodide" / name).read_bytes()
-        content = zlib.decompress(packed, wbits=31)  # a gzip member, read by zlib, not by zopfli
-        assert len(packed) < len(gzip.compress(content, 9)), name
+        assert len(packed) < 0.9 * len(gzip.compress(unzstd(packed), 9)), name
+
+
+def test_no_boot_file_asks_the_readers_decoder_for_more_than_an_8_mib_window():
+    # The worker's zstd decoder holds a frame's whole window in its memory (a phone's too).
+    import zstandard
+
+    for name in ("pyodide.asm.wasm.zst", "pyodide.asm.js.zst", "python_stdlib-site.zip.zst", "numpy-files.zst",
+                 "snapshot.bin.zst"):
+        frame = zstandard.get_frame_parameters((ROOT / "vendor" / "pyodide" / name).read_bytes())
+        assert frame.window_size <= 8 << 20, name

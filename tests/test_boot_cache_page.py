@@ -1,19 +1,18 @@
 """The boot cache: the files a boot downloaded and checked, kept inflated in Cache Storage under
 their boot.json hash, so that the next visit downloads none of them. A damaged, stale or refused
 copy costs the reader nothing: the file is downloaded again, and no error is shown."""
-import gzip
 import hashlib
 
 import pytest
 
-from tests.conftest import wait_state
+from tests.conftest import unzstd, wait_state
 from tests.pages import ARTICLE, expected_matrices, matrices, snapshot_judgement
 
 pytestmark = pytest.mark.page
 START = {"order": "xyz", "frame": "intrinsic", "a1": 30.0, "a2": 90.0, "a3": 20.0}
 # Every file the worker keeps; the snapshot only when the link was judged fast enough for it.
-KEPT = ["pyodide.asm.wasm.gz", "pyodide.asm.js.gz", "python_stdlib-site.zip.gz", "numpy-files.gz",
-        "snapshot.bin.gz"]
+KEPT = ["pyodide.asm.wasm.zst", "pyodide.asm.js.zst", "python_stdlib-site.zip.zst", "numpy-files.zst",
+        "snapshot.bin.zst"]
 
 # Resolves once the worker has stored what it downloaded (it empties its list when done).
 STORED = "async () => { while (downloaded.size) await new Promise((r) => setTimeout(r, 20)); }"
@@ -38,12 +37,12 @@ RESTORED = "() => ArrayBuffer.isView(pyodide._api.config._loadSnapshot)"
 
 def inflated_sha256(built, name: str) -> str:
     site, _ = built
-    return hashlib.sha256(gzip.decompress((site / "assets" / "pyodide" / name).read_bytes())).hexdigest()
+    return hashlib.sha256(unzstd((site / "assets" / "pyodide" / name).read_bytes())).hexdigest()
 
 
 def stored_url(server, built, name: str) -> str:
     """Where the boot cache keeps a file: its inflated name and the sha256 of its bytes."""
-    return f"{server}/assets/pyodide/{name.removesuffix('.gz')}?sha256={inflated_sha256(built, name)}"
+    return f"{server}/assets/pyodide/{name.removesuffix('.zst')}?sha256={inflated_sha256(built, name)}"
 
 
 def judged_url(server) -> str:
@@ -57,9 +56,9 @@ def worker_of(page):
 
 
 def downloads(page) -> list:
-    """The names of the .gz files the page's worker requests from now on."""
+    """The names of the .zst files the page's worker requests from now on."""
     requested = []
-    page.on("request", lambda r: r.url.endswith(".gz") and requested.append(r.url.rsplit("/", 1)[-1]))
+    page.on("request", lambda r: r.url.endswith(".zst") and requested.append(r.url.rsplit("/", 1)[-1]))
     return requested
 
 
@@ -79,11 +78,14 @@ def test_a_revisit_downloads_none_of_the_files_the_first_visit_kept(site, page, 
     assert kept == sorted([stored_url(server, built, name) for name in first] + [judged_url(server)])
     for url in set(kept) - {judged_url(server)}:  # the bytes as the worker used them, after decompression
         assert page.evaluate(ENTRY_SHA256, url) == url.rsplit("=", 1)[1]
-    assert snapshot_judgement(page) == str("snapshot.bin.gz" in first).lower()
+    assert snapshot_judgement(page) == str("snapshot.bin.zst" in first).lower()
     again = downloads(page)
+    requested = []
+    page.on("request", lambda r: requested.append(r.url.rsplit("/", 1)[-1]))
     visit(page, server + ARTICLE["zh"])
     assert again == []
-    assert worker_of(page).evaluate(RESTORED) == ("snapshot.bin.gz" in first)  # kept: used whatever the link
+    assert "zstd-decoder.wasm" not in requested  # nothing to decode, so no decoder either
+    assert worker_of(page).evaluate(RESTORED) == ("snapshot.bin.zst" in first)  # kept: used whatever the link
 
 
 @pytest.mark.parametrize("name", KEPT)
@@ -107,15 +109,15 @@ def test_a_damaged_copy_is_dropped_and_the_reader_sees_no_error(site, page, serv
 def test_a_reader_who_left_before_the_snapshot_was_kept_is_given_it_on_the_next_visit(site, page, server, built):
     first = downloads(page)
     visit(page, server + ARTICLE["en"])
-    if "snapshot.bin.gz" not in first:
+    if "snapshot.bin.zst" not in first:
         pytest.skip("the link to this machine was judged too slow for the snapshot (a loaded machine)")
-    url = stored_url(server, built, "snapshot.bin.gz")
+    url = stored_url(server, built, "snapshot.bin.zst")
     page.evaluate(DROP, url)  # every other file kept: the tab closed while the snapshot was being written
     again = downloads(page)
     visit(page, server + ARTICLE["en"])
-    assert again == ["snapshot.bin.gz"]
+    assert again == ["snapshot.bin.zst"]
     assert worker_of(page).evaluate(RESTORED)
-    assert page.evaluate(ENTRY_SHA256, url) == inflated_sha256(built, "snapshot.bin.gz")
+    assert page.evaluate(ENTRY_SHA256, url) == inflated_sha256(built, "snapshot.bin.zst")
 
 
 def test_a_link_judged_slow_is_remembered_by_a_visit_that_cannot_judge_it(site, page, context, server):
@@ -126,7 +128,7 @@ def test_a_link_judged_slow_is_remembered_by_a_visit_that_cannot_judge_it(site, 
              {"offline": False, "latency": 40, "downloadThroughput": rate, "uploadThroughput": rate})
     first = downloads(page)
     visit(page, server + ARTICLE["en"])
-    assert "snapshot.bin.gz" not in first
+    assert "snapshot.bin.zst" not in first
     assert snapshot_judgement(page) == "false"
     # Unthrottled now, but the glue comes from the boot cache, so this visit cannot see the link.
     cdp.send("Network.emulateNetworkConditions",
@@ -145,7 +147,7 @@ def test_copies_from_another_build_are_dropped(site, page, server, built):
     page.evaluate(PUT, [gone_file, "no longer in boot.json"])
     first = downloads(page)
     visit(page, server + ARTICLE["en"])
-    assert "pyodide.asm.wasm.gz" in first
+    assert "pyodide.asm.wasm.zst" in first
     kept = sorted([stored_url(server, built, name) for name in first] + [judged_url(server)])
     assert page.evaluate(CACHE_URLS) == kept
 

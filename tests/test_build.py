@@ -5,7 +5,7 @@ import re
 
 import pytest
 
-from tests.conftest import ROOT
+from tests.conftest import ROOT, unzstd
 
 PAGES = ["index.html", "article/index.html", "en/index.html", "en/article/index.html"]
 LOADED = re.compile(r'<(?:script|link|img|source|iframe)\b[^>]*\b(?:src|href)="([^"]+)"')
@@ -54,10 +54,9 @@ def test_vendored_runtime_is_in_the_site_and_the_wheel_matches_the_lockfile(buil
 
 
 def test_the_snapshot_file_leaves_out_exactly_its_all_zero_pages(built):
-    import gzip
     import struct
     site, _ = built
-    data = gzip.decompress((site / "assets" / "pyodide" / "snapshot.bin.gz").read_bytes())
+    data = unzstd((site / "assets" / "pyodide" / "snapshot.bin.zst").read_bytes())
     length, count = struct.unpack_from("<2I", data)
     pages = struct.unpack_from(f"<{count}I", data, 8)
     page = 65536
@@ -74,16 +73,15 @@ def test_the_snapshot_file_leaves_out_exactly_its_all_zero_pages(built):
 
 
 def test_the_snapshot_lists_numpys_extension_modules_and_the_widgets_it_imported(built):
-    import gzip
     import struct
     site, _ = built
-    data = gzip.decompress((site / "assets" / "pyodide" / "snapshot.bin.gz").read_bytes())
+    data = unzstd((site / "assets" / "pyodide" / "snapshot.bin.zst").read_bytes())
     count = struct.unpack_from("<I", data, 4)[0]
     listed = struct.unpack_from("<I", data, 8 + 4 * count)[0]
     imported = json.loads(data[12 + 4 * count:12 + 4 * count + listed])
-    # Every extension module that numpy-files.gz carries, each with a handle and a table length
+    # Every extension module that numpy-files.zst carries, each with a handle and a table length
     # that grows library by library.
-    numpy_files = gzip.decompress((site / "assets" / "pyodide" / "numpy-files.gz").read_bytes())
+    numpy_files = unzstd((site / "assets" / "pyodide" / "numpy-files.zst").read_bytes())
     head = struct.unpack_from("<I", numpy_files)[0]
     libraries = [f"/lib/python3.12/site-packages/{path}" for path, _ in json.loads(numpy_files[4:4 + head])
                  if path.endswith(".so")]
@@ -98,47 +96,47 @@ def test_the_snapshot_lists_numpys_extension_modules_and_the_widgets_it_imported
 
 
 def test_boot_json_holds_the_sha256_of_each_accelerator_as_the_worker_uses_it(built):
-    import gzip
     site, _ = built
     pyodide = site / "assets" / "pyodide"
     hashes = json.loads((pyodide / "boot.json").read_text())
-    assert set(hashes) == {"pyodide.asm.wasm.gz", "pyodide.asm.js.gz", "python_stdlib-site.zip.gz",
-                           "snapshot.bin.gz", "numpy-files.gz"}
-    for name, want in hashes.items():
+    accelerators = {"pyodide.asm.wasm.zst", "pyodide.asm.js.zst", "python_stdlib-site.zip.zst", "snapshot.bin.zst",
+                    "numpy-files.zst"}
+    assert set(hashes) == accelerators | {"zstd-decoder.wasm"}
+    for name in accelerators:
         packed = (pyodide / name).read_bytes()
-        assert packed[:2] == b"\x1f\x8b", name  # gzip, whatever the host does
-        assert hashlib.sha256(gzip.decompress(packed)).hexdigest() == want, name
+        assert packed[:4] == b"\x28\xb5\x2f\xfd", name  # a zstd frame, whatever the host does
+        assert hashlib.sha256(unzstd(packed)).hexdigest() == hashes[name], name
+    # The decoder as served, checked as it is used: not compressed.
+    assert hashlib.sha256((pyodide / "zstd-decoder.wasm").read_bytes()).hexdigest() == hashes["zstd-decoder.wasm"]
     # Python's core and its glue are Pyodide's own files, byte for byte, only compressed.
     for name in ("pyodide.asm.wasm", "pyodide.asm.js"):
-        assert gzip.decompress((pyodide / f"{name}.gz").read_bytes()) == (pyodide / name).read_bytes()
+        assert unzstd((pyodide / f"{name}.zst").read_bytes()) == (pyodide / name).read_bytes()
 
 
 def test_the_trimmed_standard_library_is_bytecode_of_upstream_modules_only(built):
-    import gzip
     import io
     import zipfile
     site, _ = built
     pyodide = site / "assets" / "pyodide"
     upstream = set(zipfile.ZipFile(pyodide / "python_stdlib.zip").namelist())
-    trimmed = zipfile.ZipFile(io.BytesIO(gzip.decompress((pyodide / "python_stdlib-site.zip.gz").read_bytes())))
+    trimmed = zipfile.ZipFile(io.BytesIO(unzstd((pyodide / "python_stdlib-site.zip.zst").read_bytes())))
     names = trimmed.namelist()
     assert {"encodings/__init__.pyc", "pyodide/__init__.pyc", "_pyodide/__init__.pyc", "zipfile/__init__.pyc"} <= set(names)
     assert len(names) < len([n for n in upstream if n.endswith(".py")]) / 2
     for info in trimmed.infolist():
         assert info.filename.endswith(".pyc") and info.filename[:-1] in upstream, info.filename
-        assert info.compress_type == zipfile.ZIP_STORED  # the file as a whole is gzipped
+        assert info.compress_type == zipfile.ZIP_STORED  # the file as a whole is compressed
         data = trimmed.read(info)
         assert data[:4] == (3531).to_bytes(2, "little") + b"\r\n", info.filename  # Python 3.12
         assert int.from_bytes(data[4:8], "little") == 0b01, info.filename  # unchecked hash: no source needed
 
 
 def test_numpys_files_are_the_served_wheels_compiled_modules_and_bytecode_in_place_of_sources(built):
-    import gzip
     import struct
     import zipfile
     site, _ = built
     pyodide = site / "assets" / "pyodide"
-    image = gzip.decompress((pyodide / "numpy-files.gz").read_bytes())
+    image = unzstd((pyodide / "numpy-files.zst").read_bytes())
     (head_length,) = struct.unpack_from("<I", image)
     files, offset = {}, 4 + head_length
     for path, size in json.loads(image[4:offset]):

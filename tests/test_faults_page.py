@@ -1,20 +1,20 @@
 """Faults the reader's browser may meet: each ends in a clear, translated message, the
 prerendered numbers stay, and nothing spins forever."""
-import gzip
 import json
 
 import pytest
+import zstandard
 
-from tests.conftest import wait_state
+from tests.conftest import unzstd, wait_state
 from tests.pages import ARTICLE, engine, engine_said, expected_matrices, matrices, settle, snapshot_judgement
 
 pytestmark = pytest.mark.page
 START = {"order": "xyz", "frame": "intrinsic", "a1": 30.0, "a2": 90.0, "a3": 20.0}
 # Files with no stand-in: each missing stops the boot.
 ESSENTIAL = ["pyodide.js", "pyodide-lock.json", "widgets.zip", "worker.js", "boot.js"]
-# Each build-time gzipped file the worker boots from, and Pyodide's own file it falls back to.
-FALLBACKS = {"pyodide.asm.wasm.gz": "pyodide.asm.wasm", "pyodide.asm.js.gz": "pyodide.asm.js",
-             "python_stdlib-site.zip.gz": "python_stdlib.zip"}
+# Each build-time compressed file the worker boots from, and Pyodide's own file it falls back to.
+FALLBACKS = {"pyodide.asm.wasm.zst": "pyodide.asm.wasm", "pyodide.asm.js.zst": "pyodide.asm.js",
+             "python_stdlib-site.zip.zst": "python_stdlib.zip"}
 # What a failed download makes the browser and Pyodide print: expected in these tests only.
 EXPECTED_NOISE = [r"status of 404", r"HTTP 404", r"(?i)failed to (load|fetch)", r"(?i)numpy",
                   r"(?i)pyodide", r"(?i)integrity", r"(?i)wasm", r"(?i)networkerror", r"(?i)importscripts",
@@ -51,20 +51,27 @@ def test_each_vendored_file_answered_404(site, page, guard, lang, name):
 
 
 def damaged(fault):
-    """A route handler answering with the file missing, not gzip, or gzip of other bytes."""
+    """A route handler answering with the file missing, not zstd, zstd cut short or garbled, or
+    zstd of other bytes."""
     def answer(route):
+        octets = {"content-type": "application/octet-stream"}
         if fault == "missing":
             route.fulfill(status=404, body="gone")
         elif fault == "corrupted":
-            route.fulfill(status=200, body=b"\0" * 4096, headers={"content-type": "application/octet-stream"})
+            route.fulfill(status=200, body=b"\0" * 4096, headers=octets)
+        elif fault == "cut short":  # the decoder's stream ends before the frame does
+            body = route.fetch().body()
+            route.fulfill(status=200, body=body[:len(body) // 2], headers=octets)
+        elif fault == "garbled":  # a zstd frame header, then bytes that decode to nothing
+            route.fulfill(status=200, body=route.fetch().body()[:16] + b"\xff" * 4096, headers=octets)
         else:  # inflates fine, to bytes that are not the ones boot.json names
-            body = bytearray(gzip.decompress(route.fetch().body()))
+            body = bytearray(unzstd(route.fetch().body()))
             body[len(body) // 2] ^= 1
-            route.fulfill(status=200, body=gzip.compress(bytes(body), 1), headers={"content-type": "application/gzip"})
+            route.fulfill(status=200, body=zstandard.ZstdCompressor(level=1).compress(bytes(body)), headers=octets)
     return answer
 
 
-@pytest.mark.parametrize("fault", ["missing", "corrupted", "other bytes"])
+@pytest.mark.parametrize("fault", ["missing", "corrupted", "cut short", "garbled", "other bytes"])
 @pytest.mark.parametrize("accelerator", list(FALLBACKS))
 def test_without_a_usable_compressed_file_python_boots_from_pyodides_own(site, page, guard, accelerator, fault):
     for noise in EXPECTED_NOISE:
@@ -76,25 +83,39 @@ def test_without_a_usable_compressed_file_python_boots_from_pyodides_own(site, p
     assert matrices(page.locator('[data-widget="frame-explorer"]').first) == expected_matrices(START)
     assert FALLBACKS[accelerator] in requested
     worker = next(w for w in page.workers if "widgets/worker.js" in w.url)
-    if accelerator == "python_stdlib-site.zip.gz":
+    if accelerator == "python_stdlib-site.zip.zst":
         # The whole standard library, and no snapshot, which was made with the trimmed one.
         assert worker.evaluate("() => pyodide.runPython('import statistics; statistics.mean([1, 2])')") == 1.5
         assert not worker.evaluate("() => ArrayBuffer.isView(pyodide._api.config._loadSnapshot)")
 
 
-def test_a_host_that_decodes_the_gz_files_on_the_way_costs_nothing(site, page):
+@pytest.mark.parametrize("fault", ["missing", "corrupted"])
+def test_without_zstds_decoder_python_boots_from_pyodides_own_files(site, page, guard, fault):
+    for noise in EXPECTED_NOISE:
+        guard.allow(noise)
+    requested = []
+    page.on("request", lambda r: requested.append(r.url.rsplit("/", 1)[-1]))
+    page.route("**/zstd-decoder.wasm", damaged(fault))
+    site.open(ARTICLE["en"])
+    assert matrices(page.locator('[data-widget="frame-explorer"]').first) == expected_matrices(START)
+    assert set(FALLBACKS.values()) <= set(requested)  # no compressed file could be used
+    assert "zstd-decoder.wasm" in requested
+
+
+def test_a_host_that_decodes_the_zst_files_on_the_way_costs_nothing(site, page):
     requested = []
     page.on("request", lambda r: requested.append(r.url.rsplit("/", 1)[-1]))
 
-    def decoded(route):  # what the worker sees when a host sends .gz with Content-Encoding: gzip
-        route.fulfill(status=200, body=gzip.decompress(route.fetch().body()))
+    def decoded(route):  # what the worker sees when a host sends .zst with Content-Encoding: zstd
+        route.fulfill(status=200, body=unzstd(route.fetch().body()))
 
-    page.route("**/*.gz", decoded)
+    page.route("**/*.zst", decoded)
     site.open(ARTICLE["en"])
     assert matrices(page.locator('[data-widget="frame-explorer"]').first) == expected_matrices(START)
     assert not set(FALLBACKS.values()) & set(requested)  # every accelerator was used
     worker = next(w for w in page.workers if "widgets/worker.js" in w.url)
     assert worker.evaluate("() => !('numpy' in pyodide.loadedPackages)")  # numpy came from its files
+    assert "zstd-decoder.wasm" not in requested  # nothing needed decoding
 
 
 def test_a_corrupted_wheel_fails_the_integrity_check(site, page, guard, lang):
@@ -106,7 +127,7 @@ def test_a_corrupted_wheel_fails_the_integrity_check(site, page, guard, lang):
         route.fulfill(status=200, body=body[:-1] + bytes([body[-1] ^ 1]),
                       headers={"content-type": "application/octet-stream"})
 
-    page.route("**/numpy-files.gz", lambda r: r.fulfill(status=404, body="gone"))  # numpy then comes from its wheel
+    page.route("**/numpy-files.zst", lambda r: r.fulfill(status=404, body="gone"))  # numpy then comes from its wheel
     page.route("**/numpy-*.whl", corrupt)
     site.open(ARTICLE[lang], state="error")
     assert "integrity" in error_shown(page, lang, "error-load")
@@ -201,7 +222,7 @@ def test_the_worker_refuses_anything_but_known_widgets_with_valid_parameters(sit
 
 
 @pytest.mark.parametrize("fault", ["missing", "corrupted", "other bytes"])
-@pytest.mark.parametrize("accelerator", ["snapshot.bin.gz", "numpy-files.gz"])
+@pytest.mark.parametrize("accelerator", ["snapshot.bin.zst", "numpy-files.zst"])
 def test_without_a_usable_boot_accelerator_python_boots_without_it(site, page, guard, accelerator, fault):
     for noise in EXPECTED_NOISE + [r"(?i)snapshot", r"(?i)magic"]:
         guard.allow(noise)
@@ -214,12 +235,12 @@ def test_without_a_usable_boot_accelerator_python_boots_without_it(site, page, g
     # numpy was written from its files, as bytecode in place of its sources, exactly when they
     # were usable; otherwise Pyodide installed its wheel.
     numpy_file = worker.evaluate("() => pyodide.runPython('import numpy; numpy.__file__')")
-    assert numpy_file.endswith(".pyc") == (accelerator != "numpy-files.gz")
-    assert worker.evaluate("() => 'numpy' in pyodide.loadedPackages") == (accelerator == "numpy-files.gz")
+    assert numpy_file.endswith(".pyc") == (accelerator != "numpy-files.zst")
+    assert worker.evaluate("() => 'numpy' in pyodide.loadedPackages") == (accelerator == "numpy-files.zst")
     # The snapshot holds numpy imported, so it needs numpy's files as well: with either unusable,
     # Python was initialised (after a restore that was given up, when the snapshot was fetched).
     assert not worker.evaluate("() => ArrayBuffer.isView(pyodide._api.config._loadSnapshot)")
-    if "snapshot.bin.gz" not in requested:
+    if "snapshot.bin.zst" not in requested:
         pytest.skip("the link to this machine was judged too slow for the snapshot (a loaded machine)")
 
 
@@ -249,7 +270,7 @@ def test_a_snapshot_of_other_widgets_sources_is_not_used(site, page, guard):
     site.open(ARTICLE["en"])
     assert matrices(page.locator('[data-widget="frame-explorer"]').first) == expected_matrices(START)
     assert not restored(page)
-    if "snapshot.bin.gz" not in requested:
+    if "snapshot.bin.zst" not in requested:
         pytest.skip("the link to this machine was judged too slow for the snapshot (a loaded machine)")
     assert snapshot_judgement(page) == "true"  # the build's fault, not the browser's: the next build's will do
 
@@ -262,7 +283,7 @@ def test_a_snapshot_whose_libraries_would_load_elsewhere_is_not_used(built, site
     import struct
 
     pyodide = built[0] / "assets" / "pyodide"
-    data = bytearray(gzip.decompress((pyodide / "snapshot.bin.gz").read_bytes()))
+    data = bytearray(unzstd((pyodide / "snapshot.bin.zst").read_bytes()))
     count = struct.unpack_from("<I", data, 4)[0]
     start = 12 + 4 * count
     length = struct.unpack_from("<I", data, start - 4)[0]
@@ -272,17 +293,17 @@ def test_a_snapshot_whose_libraries_would_load_elsewhere_is_not_used(built, site
     assert len(listed) <= -(-length // 4) * 4
     data[start - 4:start + -(-length // 4) * 4] = struct.pack("<I", len(listed)) + listed.ljust(-(-length // 4) * 4)
     hashes = json.loads((pyodide / "boot.json").read_text())
-    hashes["snapshot.bin.gz"] = hashlib.sha256(data).hexdigest()
+    hashes["snapshot.bin.zst"] = hashlib.sha256(data).hexdigest()
     page.route("**/boot.json", lambda r: r.fulfill(status=200, body=json.dumps(hashes),
                                                     headers={"content-type": "application/json"}))
-    page.route("**/snapshot.bin.gz", lambda r: r.fulfill(status=200, body=gzip.compress(bytes(data), 1),
-                                                          headers={"content-type": "application/gzip"}))
+    page.route("**/snapshot.bin.zst", lambda r: r.fulfill(status=200, body=zstandard.compress(bytes(data), 1),
+                                                          headers={"content-type": "application/octet-stream"}))
     requested = []
     page.on("request", lambda r: requested.append(r.url.rsplit("/", 1)[-1]))
     site.open(ARTICLE["en"])
     assert matrices(page.locator('[data-widget="frame-explorer"]').first) == expected_matrices(START)
     assert not restored(page)
-    if "snapshot.bin.gz" not in requested:
+    if "snapshot.bin.zst" not in requested:
         pytest.skip("the link to this machine was judged too slow for the snapshot (a loaded machine)")
     assert snapshot_judgement(page) == "false"  # this browser cannot use it: a later visit does not download it
 
@@ -310,7 +331,7 @@ def test_on_a_slow_link_python_initialises_instead_of_downloading_the_snapshot(s
     page.on("request", lambda r: requested.append(r.url.rsplit("/", 1)[-1]))
     site.open(ARTICLE["en"])
     assert matrices(page.locator('[data-widget="frame-explorer"]').first) == expected_matrices(START)
-    assert "snapshot.bin.gz" not in requested and "numpy-files.gz" in requested
+    assert "snapshot.bin.zst" not in requested and "numpy-files.zst" in requested
     worker = next(w for w in page.workers if "widgets/worker.js" in w.url)
     assert not worker.evaluate("() => ArrayBuffer.isView(pyodide._api.config._loadSnapshot)")
 

@@ -78,10 +78,10 @@ def test_each_boot_file_is_downloaded_once_and_no_upstream_fallback_at_all(site,
     requested = []
     page.on("request", lambda r: requested.append(r.url.rsplit("/", 1)[-1]))
     site.open(ARTICLE["en"])
-    boot = ["pyodide.asm.wasm.gz", "pyodide.asm.js.gz", "python_stdlib-site.zip.gz", "numpy-files.gz", "boot.json",
-            "widgets.zip"]
+    boot = ["pyodide.asm.wasm.zst", "pyodide.asm.js.zst", "python_stdlib-site.zip.zst", "numpy-files.zst", "boot.json",
+            "zstd-decoder.wasm", "widgets.zip"]
     assert {name: requested.count(name) for name in boot} == dict.fromkeys(boot, 1)  # the worker's requests are seen too
-    assert requested.count("snapshot.bin.gz") <= 1  # fetched on a fast link only
+    assert requested.count("snapshot.bin.zst") <= 1  # fetched on a fast link only
     assert not {"pyodide.asm.wasm", "pyodide.asm.js", "python_stdlib.zip"} & set(requested)
     assert not [name for name in requested if name.endswith(".whl")]  # numpy came as files, not again as a wheel
 
@@ -96,7 +96,7 @@ def test_a_host_that_sends_wasm_under_another_mime_type_still_goes_live(site, pa
 
     # The compressed core is compiled under the right type whatever the host says; Pyodide's own
     # file, its fallback, is compiled from its bytes.
-    page.route("**/pyodide.asm.wasm.gz", lambda r: r.fulfill(status=404, body="gone"))
+    page.route("**/pyodide.asm.wasm.zst", lambda r: r.fulfill(status=404, body="gone"))
     page.route("**/pyodide.asm.wasm", octet_stream)
     site.open(ARTICLE["en"])
     widget = page.locator('[data-widget="frame-explorer"]').first

@@ -60,5 +60,5 @@ def test_without_save_data_python_starts_with_no_touch(site, page):
     page.on("request", lambda r: requested.append(r.url))
     page.add_init_script(CONNECTION % "false")
     site.open(ARTICLE["en"])  # every widget goes live by itself
-    assert any(url.endswith("/pyodide.asm.wasm.gz") for url in requested)
+    assert any(url.endswith("/pyodide.asm.wasm.zst") for url in requested)
 

@@ -56,7 +56,7 @@ def test_a_missing_numpy_gives_a_translated_error_keeps_the_numbers_and_retry_re
     guard.allow(r"status of 404")
     guard.allow(r"(?i)(numpy|failed to (load|fetch)|no module named)")
     # Without numpy's files the worker falls back to its wheel: neither is there.
-    page.route("**/numpy-files.gz", lambda r: r.fulfill(status=404, body="missing"))
+    page.route("**/numpy-files.zst", lambda r: r.fulfill(status=404, body="missing"))
     page.route("**/numpy-*.whl", lambda r: r.fulfill(status=404, body="missing"))
     site.open(ARTICLE[lang], state="error")
     widget = page.locator('[data-widget="frame-explorer"]').first
@@ -67,7 +67,7 @@ def test_a_missing_numpy_gives_a_translated_error_keeps_the_numbers_and_retry_re
     assert matrices(widget) == expected_matrices(START)
     retry = engine(page).locator('[data-role="retry"]')
     assert retry.is_visible()
-    page.unroute("**/numpy-files.gz")
+    page.unroute("**/numpy-files.zst")
     page.unroute("**/numpy-*.whl")
     retry.click()
     wait_state(page, "ready")

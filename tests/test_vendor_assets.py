@@ -1,6 +1,5 @@
 """hooks/vendor_assets after a build into a temporary site: every vendored file arrives unchanged,
 once, at the site's root, and the files the worker checks say what it will find."""
-import gzip
 import hashlib
 import json
 import zipfile
@@ -10,14 +9,15 @@ from types import SimpleNamespace
 import pytest
 
 from hooks import vendor_assets
-from tests.conftest import ROOT
+from tests.conftest import ROOT, unzstd
 
 PYODIDE = ROOT / "vendor" / "pyodide"
 KATEX = ROOT / "node_modules" / "katex"
 # The files the worker may load (docs/assets/widgets/boot.js), by the names it asks for.
 CORE = ["pyodide.js", "pyodide.asm.js", "pyodide.asm.wasm", "python_stdlib.zip"]
-GZIPPED = ["pyodide.asm.wasm.gz", "pyodide.asm.js.gz", "python_stdlib-site.zip.gz", "snapshot.bin.gz",
-           "numpy-files.gz"]
+COMPRESSED = ["pyodide.asm.wasm.zst", "pyodide.asm.js.zst", "python_stdlib-site.zip.zst", "snapshot.bin.zst",
+              "numpy-files.zst"]
+DECODER = "zstd-decoder.wasm"
 
 
 @pytest.fixture
@@ -43,9 +43,12 @@ def test_the_runtime_katex_and_licences_are_copied_unchanged_into_the_sites_root
     site = tmp_path / "site"
     build(site, site / "en")
     pyodide = site / "assets" / "pyodide"
-    for name in CORE + GZIPPED:
+    for name in CORE + COMPRESSED + [DECODER]:
         assert (pyodide / name).read_bytes() == (PYODIDE / name).read_bytes(), name
     assert (pyodide / "LICENSE.txt").read_bytes() == (ROOT / "licenses" / "pyodide-MPL-2.0.txt").read_bytes()
+    zstddec = ROOT / "node_modules" / "zstddec" / "LICENSE"
+    assert (pyodide / "zstd-decoder-LICENSE.txt").read_bytes() == zstddec.read_bytes()
+    assert b"Zstandard" in zstddec.read_bytes()  # zstd's own BSD licence travels with zstddec's
     katex = site / "assets" / "katex"
     assert files_under(katex / "fonts") == files_under(KATEX / "dist" / "fonts") != {}
     assert (katex / "katex.min.css").read_bytes() == (KATEX / "dist" / "katex.min.css").read_bytes()
@@ -62,10 +65,11 @@ def test_the_site_lockfile_and_boot_json_name_what_the_worker_will_find(tmp_path
     assert lock == json.loads((PYODIDE / "site-lock.json").read_text(encoding="utf-8"))
     wheel = pyodide / lock["packages"]["numpy"]["file_name"]
     assert hashlib.sha256(wheel.read_bytes()).hexdigest() == lock["packages"]["numpy"]["sha256"]
-    # What the worker checks is each accelerator after it has inflated it, not the .gz bytes.
+    # What the worker checks is each accelerator after it has inflated it, not the .zst bytes,
+    # and the decoder as it is served.
     boot = json.loads((pyodide / "boot.json").read_text(encoding="utf-8"))
-    assert boot == {name: hashlib.sha256(gzip.decompress((PYODIDE / name).read_bytes())).hexdigest()
-                    for name in GZIPPED}
+    assert boot == {**{name: hashlib.sha256(unzstd((PYODIDE / name).read_bytes())).hexdigest() for name in COMPRESSED},
+                    DECODER: hashlib.sha256((PYODIDE / DECODER).read_bytes()).hexdigest()}
 
 
 def test_the_widgets_zip_holds_each_module_unchanged_with_a_fixed_date(tmp_path, build):
@@ -93,4 +97,4 @@ def test_a_build_over_the_last_one_replaces_its_files(tmp_path, build):
     build(site)
     (site / "assets" / "pyodide" / "boot.json").write_text("{}", encoding="utf-8")
     vendor_assets.on_post_build(SimpleNamespace(site_dir=str(site)))
-    assert set(json.loads((site / "assets" / "pyodide" / "boot.json").read_text(encoding="utf-8"))) == set(GZIPPED)
+    assert set(json.loads((site / "assets" / "pyodide" / "boot.json").read_text(encoding="utf-8"))) == {*COMPRESSED, DECODER}

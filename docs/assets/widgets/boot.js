@@ -1,7 +1,8 @@
 // How the worker gets Python running (loaded by worker.js with importScripts): downloads, hash
 // checks, decompression, the snapshot, and a fallback to Pyodide's own files for each. The
-// files are made by scripts/make_boot_assets.mjs; hooks/vendor_assets.py records in boot.json
-// the sha256 of each one's bytes as used (after decompression), and a file is used only if it
+// files are made by scripts/make_boot_assets.mjs and compressed with zstd by
+// scripts/fetch_pyodide.py; hooks/vendor_assets.py records in boot.json the sha256 of each one's
+// bytes as used (after decompression), and of zstd's decoder, and a file is used only if it
 // matches: otherwise Python boots from Pyodide's upstream file, more slowly. Files that checked
 // out are kept inflated in Cache Storage for the next visit (the boot cache, below).
 const indexURL = new URL("../pyodide/", self.location).href;
@@ -11,8 +12,8 @@ const SITE_PACKAGES = "/lib/python3.12/site-packages";
 const PYTHON_ENV = { HOME: "/home/pyodide", PYTHONOPTIMIZE: "2" };
 const CORE_URL = `${indexURL}pyodide.asm.wasm`;
 const STDLIB_URL = `${indexURL}python_stdlib.zip`;
-const CORE_GZ = "pyodide.asm.wasm.gz";
-const SNAPSHOT_GZ = "snapshot.bin.gz";
+const CORE_ZST = "pyodide.asm.wasm.zst";
+const SNAPSHOT_ZST = "snapshot.bin.zst";
 const realFetch = self.fetch.bind(self);
 const fileName = (url) => url.split("/").pop();
 
@@ -29,9 +30,70 @@ async function sha256(bytes) {
   return [...digest].map((b) => b.toString(16).padStart(2, "0")).join("");
 }
 
-// The body of a .gz download, inflated as it arrives. A host that already decoded it (one that
-// sends .gz files with Content-Encoding: gzip) gave the plain bytes: those pass through.
-async function gunzipped(response) {
+// zstd's streaming decoder (zstddec's WebAssembly build of zstd's own), fetched beside the
+// first download and instantiated once, if its bytes are the ones boot.json names; otherwise
+// no download is used and Python boots from Pyodide's own files. A visit that downloads
+// nothing (the boot cache has every file) never fetches it.
+let zstdDecoder = null;
+function zstd() {
+  zstdDecoder ||= Promise.all([realFetch(`${indexURL}zstd-decoder.wasm`), expectedHash("zstd-decoder.wasm")])
+    .then(async ([response, want]) => {
+      const bytes = response.ok ? await response.arrayBuffer() : null;
+      if (!bytes || !want || (await sha256(bytes)) !== want) throw new Error("zstd-decoder.wasm: download or hash check failed");
+      // Told when its memory grows: unzstd takes a fresh view of that memory at each use instead.
+      const { instance } = await WebAssembly.instantiate(bytes, { env: { emscripten_notify_memory_growth() {} } });
+      return instance.exports;
+    });
+  return zstdDecoder;
+}
+
+// A stream of zstd frames, decoded as it arrives (after zstd's streaming example,
+// examples/streaming_decompression.c): each chunk is copied into the decoder's input buffer, and
+// the output buffer is emptied until the chunk is used up and no output is pending. A damaged or
+// cut-short file errors the stream.
+function unzstd(z) {
+  const ERROR = 0xffffff88; // ZSTD_isError: a result above (size_t)-ZSTD_error_maxCode
+  const [inSize, outSize] = [z.ZSTD_DStreamInSize(), z.ZSTD_DStreamOutSize()];
+  const [input, output] = [z.malloc(inSize), z.malloc(outSize)];
+  const buffers = z.malloc(24); // ZSTD_inBuffer {src, size, pos}, then ZSTD_outBuffer {dst, size, pos}
+  const dctx = z.ZSTD_createDCtx();
+  const words = () => new Uint32Array(z.memory.buffer, buffers, 6);
+  let left = 1; // ZSTD_decompressStream's hint: 0 once the frame is whole
+  const free = () => {
+    z.ZSTD_freeDCtx(dctx);
+    for (const pointer of [input, output, buffers]) z.free(pointer);
+  };
+  const decode = (piece, controller) => {
+    new Uint8Array(z.memory.buffer).set(piece, input);
+    words().set([input, piece.length, 0, output, outSize, 0]);
+    let produced;
+    do {
+      words()[5] = 0;
+      left = z.ZSTD_decompressStream(dctx, buffers + 12, buffers) >>> 0;
+      if (left > ERROR) throw new Error("zstd: damaged data");
+      produced = words()[5];
+      if (produced) controller.enqueue(new Uint8Array(z.memory.buffer, output, produced).slice());
+    } while (words()[2] < piece.length || produced === outSize);
+  };
+  return new TransformStream({
+    transform(chunk, controller) {
+      try {
+        for (let start = 0; start < chunk.length; start += inSize) decode(chunk.subarray(start, start + inSize), controller);
+      } catch (err) {
+        free();
+        throw err;
+      }
+    },
+    flush() {
+      free();
+      if (left !== 0) throw new Error("zstd: data cut short");
+    },
+  });
+}
+
+// The body of a .zst download, inflated as it arrives. A host that already decoded it (one that
+// sends .zst files with Content-Encoding: zstd) gave the plain bytes: those pass through.
+async function inflated(response) {
   const reader = response.body.getReader();
   const head = await reader.read();
   const body = new ReadableStream({
@@ -46,8 +108,9 @@ async function gunzipped(response) {
     },
     cancel: (reason) => reader.cancel(reason),
   });
-  const gzip = !head.done && head.value[0] === 0x1f && head.value[1] === 0x8b;
-  return gzip ? body.pipeThrough(new DecompressionStream("gzip")) : body;
+  const ZSTD_MAGIC = [0x28, 0xb5, 0x2f, 0xfd];
+  const compressed = !head.done && ZSTD_MAGIC.every((byte, i) => head.value[i] === byte);
+  return compressed ? body.pipeThrough(unzstd(await zstd())) : body;
 }
 
 async function collect(stream) {
@@ -60,7 +123,7 @@ async function collect(stream) {
 // downloads. Each file is kept under a URL that holds boot.json's hash for it, so that a new
 // build's file is never mistaken for the old one.
 const bootCache = self.caches ? caches.open("gimbal-boot").catch(() => null) : Promise.resolve(null);
-const storedURL = (name, hash) => `${indexURL}${name.replace(/\.gz$/, "")}?sha256=${hash}`;
+const storedURL = (name, hash) => `${indexURL}${name.replace(/\.zst$/, "")}?sha256=${hash}`;
 const downloaded = new Map(); // name -> inflated bytes that checked out, to keep after the boot
 
 // The boot cache's copy of a file as boot.json names it now, or null; copies of other builds'
@@ -107,7 +170,7 @@ async function storedFile(name) {
 // wasm MIME type, for compileStreaming), and any copy of a file no longer in boot.json dropped.
 // Storage that is full or refused only means the next visit downloads again. The snapshot goes
 // first, then the core: a reader who leaves before the end has kept what saves the most CPU.
-const KEPT_FIRST = [SNAPSHOT_GZ, CORE_GZ];
+const KEPT_FIRST = [SNAPSHOT_ZST, CORE_ZST];
 const keptRank = (name) => (KEPT_FIRST.includes(name) ? KEPT_FIRST.indexOf(name) : KEPT_FIRST.length);
 async function keepForNextVisit() {
   const cache = await bootCache;
@@ -118,7 +181,7 @@ async function keepForNextVisit() {
     // All at once, as Blobs: the browser then reads them without this thread, which is busy with
     // the widgets' first calls.
     const puts = Promise.allSettled([...downloaded].sort(([a], [b]) => keptRank(a) - keptRank(b)).map(([name, bytes]) => {
-      const type = name === CORE_GZ ? "application/wasm" : "application/octet-stream";
+      const type = name === CORE_ZST ? "application/wasm" : "application/octet-stream";
       return cache.put(storedURL(name, hashes[name]), new Response(new Blob([bytes], { type })));
     }));
     const stale = (await cache.keys()).filter((r) => !current.has(r.url));
@@ -132,12 +195,12 @@ async function keepForNextVisit() {
 
 // --- downloads: each file from the boot cache, else from the host ------------------------------
 
-// A build-time gzipped file's bytes from the host if they are the ones boot.json names, else null.
+// A build-time compressed file's bytes from the host if they are the ones boot.json names, else null.
 async function downloadedFile(name) {
   try {
-    const [response, want] = await Promise.all([realFetch(indexURL + name), expectedHash(name)]);
+    const [response, want] = await Promise.all([realFetch(indexURL + name), expectedHash(name), zstd().catch(() => null)]);
     if (!response.ok || !want) return null;
-    const bytes = await collect(await gunzipped(response));
+    const bytes = await collect(await inflated(response));
     if ((await sha256(bytes)) !== want) return null;
     downloaded.set(name, bytes);
     return bytes;
@@ -156,16 +219,16 @@ async function checkedFile(name) {
 // itself (under its own URL and the wasm MIME type) while its bytes are hashed; a damaged copy is
 // dropped, and the core is then downloaded.
 async function storedCore() {
-  const response = await storedResponse(CORE_GZ);
+  const response = await storedResponse(CORE_ZST);
   if (!response) return null;
   try {
     const [module, hash] = await Promise.all([
       WebAssembly.compileStreaming(response.clone()), response.arrayBuffer().then(sha256)]);
-    if (hash === (await expectedHash(CORE_GZ))) return module;
+    if (hash === (await expectedHash(CORE_ZST))) return module;
   } catch {
     // not wasm at all: dropped below
   }
-  await dropStored(CORE_GZ);
+  await dropStored(CORE_ZST);
   return null;
 }
 
@@ -173,13 +236,13 @@ async function storedCore() {
 // bytes, under the wasm MIME type whatever the host sent), and hash-checked on those same bytes.
 async function downloadedCore() {
   try {
-    const [response, want] = await Promise.all([realFetch(`${CORE_URL}.gz`), expectedHash(CORE_GZ)]);
+    const [response, want] = await Promise.all([realFetch(`${CORE_URL}.zst`), expectedHash(CORE_ZST), zstd().catch(() => null)]);
     if (!response.ok || !want) return null;
-    const [toCompile, toHash] = (await gunzipped(response)).tee();
+    const [toCompile, toHash] = (await inflated(response)).tee();
     const wasm = new Response(toCompile, { headers: { "content-type": "application/wasm" } });
     const [module, bytes] = await Promise.all([WebAssembly.compileStreaming(wasm), collect(toHash)]);
     if ((await sha256(bytes)) !== want) return null;
-    downloaded.set(CORE_GZ, bytes);
+    downloaded.set(CORE_ZST, bytes);
     return module;
   } catch {
     return null;
@@ -192,7 +255,7 @@ async function compiledCore() {
 
 // Pyodide's glue script, evaluated from its inflated bytes (loadPyodide then skips its own copy).
 async function importCoreScript() {
-  const script = await checkedFile("pyodide.asm.js.gz");
+  const script = await checkedFile("pyodide.asm.js.zst");
   if (!script) return; // loadPyodide imports pyodide.asm.js itself
   const url = URL.createObjectURL(new Blob([script], { type: "text/javascript" }));
   try {
@@ -202,7 +265,7 @@ async function importCoreScript() {
   }
 }
 
-// The snapshot trades 6 MB of download for seconds of CPU (Python's initialisation and the
+// The snapshot trades 4.7 MB of download for seconds of CPU (Python's initialisation and the
 // imports of numpy and the widgets, several times longer on a phone or a busy machine): it pays
 // from about 20 Mbit/s up, but not on a slower link, nor when the reader's browser asks to save
 // data. The link is judged by how fast
@@ -215,7 +278,7 @@ const SNAPSHOT_PAYS_ABOVE_MBIT = 5;
 const JUDGED_URL = `${indexURL}snapshot-pays`;
 async function snapshotPays() {
   if (navigator.connection && navigator.connection.saveData) return false;
-  const [glue] = performance.getEntriesByName(`${indexURL}pyodide.asm.js.gz`);
+  const [glue] = performance.getEntriesByName(`${indexURL}pyodide.asm.js.zst`);
   if (!glue) return lastJudgement();
   if (!glue.transferSize) return true; // from the HTTP cache
   const seconds = Math.max(glue.responseEnd - glue.responseStart, 1) / 1000;
@@ -247,7 +310,7 @@ async function snapshotFile(stored, glue) {
   const kept = await stored;
   if (kept) return kept;
   await glue;
-  return (await snapshotPays()) ? downloadedFile(SNAPSHOT_GZ) : null;
+  return (await snapshotPays()) ? downloadedFile(SNAPSHOT_ZST) : null;
 }
 
 // The snapshot file's parts (its layout is described in scripts/make_boot_assets.mjs): the
@@ -427,8 +490,8 @@ async function restoredPython(file, stdlib, numpyFiles, zip) {
 
 // A snapshot that was not used is not kept for the next visit.
 async function forget() {
-  downloaded.delete(SNAPSHOT_GZ);
-  await dropStored(SNAPSHOT_GZ);
+  downloaded.delete(SNAPSHOT_ZST);
+  await dropStored(SNAPSHOT_ZST);
 }
 
 // Python initialised the ordinary way, numpy installed, the widgets unpacked; an error here is
@@ -446,15 +509,15 @@ async function bootPython() {
   // files follow once those are in, and download while Python initialises (a kept copy is read
   // at once: it takes nothing from the link).
   const core = compiledCore();
-  const stdlib = checkedFile("python_stdlib-site.zip.gz");
+  const stdlib = checkedFile("python_stdlib-site.zip.zst");
   const booted = routePyodideFetches(core, stdlib);
   const afterCore = Promise.all([core, stdlib]);
-  const numpyFiles = storedFile("numpy-files.gz")
-    .then((kept) => kept || afterCore.then(() => downloadedFile("numpy-files.gz")));
+  const numpyFiles = storedFile("numpy-files.zst")
+    .then((kept) => kept || afterCore.then(() => downloadedFile("numpy-files.zst")));
   const archive = afterCore.then(() => fetchBytes(widgetsURL));
   importScripts(`${indexURL}pyodide.js`);
   const glue = importCoreScript();
-  const snapshotRead = snapshotFile(storedFile(SNAPSHOT_GZ), glue); // a kept one is read while the glue runs
+  const snapshotRead = snapshotFile(storedFile(SNAPSHOT_ZST), glue); // a kept one is read while the glue runs
   const [snapshot, zip] = await Promise.all([snapshotRead, archive, glue]);
   const py = (await restoredPython(snapshot, stdlib, numpyFiles, zip)) || (await initialisedPython(numpyFiles, zip));
   const api = py.pyimport("widgets.api");

@@ -74,6 +74,7 @@ hooks:
   - hooks/widget_shortcodes.py
   - hooks/katex_prerender.py
   - hooks/vendor_assets.py
+  - hooks/search_index.py
   - hooks/language_links.py
   - hooks/material_a11y.py
   - hooks/csp.py

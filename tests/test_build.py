@@ -175,6 +175,16 @@ def test_chinese_search_index_is_segmented_with_jieba(built):
     assert "\u200b" in chinese  # jieba's word boundaries, which lunr splits on
 
 
+def test_the_search_index_is_written_in_utf8_not_in_ascii_escapes(built):
+    # hooks/search_index.py: six bytes for each escaped Chinese character become UTF-8's three.
+    site, _ = built
+    raw = (site / "search" / "search_index.json").read_bytes()
+    index = json.loads(raw.decode("utf-8"))
+    assert "欧拉角".encode() in raw and not re.search(rb"\\u[4-9][0-9a-f]{3}", raw)
+    assert len(raw) < 1.2 * len(json.dumps(index, ensure_ascii=False, separators=(",", ":")).encode())
+    assert {d["location"].startswith("en/") for d in index["docs"]} == {True, False}  # both languages' pages
+
+
 def test_math_is_typeset_into_the_html(built):
     site, _ = built
     for path in ("article/index.html", "en/article/index.html"):

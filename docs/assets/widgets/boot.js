@@ -59,7 +59,10 @@ function unzstd(z) {
   const dctx = z.ZSTD_createDCtx();
   const words = () => new Uint32Array(z.memory.buffer, buffers, 6);
   let left = 1; // ZSTD_decompressStream's hint: 0 once the frame is whole
-  const free = () => {
+  let freed = false;
+  const free = () => { // once, however the stream ends: whole, errored or cancelled
+    if (freed) return;
+    freed = true;
     z.ZSTD_freeDCtx(dctx);
     for (const pointer of [input, output, buffers]) z.free(pointer);
   };
@@ -88,6 +91,7 @@ function unzstd(z) {
       free();
       if (left !== 0) throw new Error("zstd: data cut short");
     },
+    cancel: free,
   });
 }
 

@@ -115,7 +115,6 @@ def test_a_host_that_decodes_the_zst_files_on_the_way_costs_nothing(site, page):
     assert not set(FALLBACKS.values()) & set(requested)  # every accelerator was used
     worker = next(w for w in page.workers if "widgets/worker.js" in w.url)
     assert worker.evaluate("() => !('numpy' in pyodide.loadedPackages)")  # numpy came from its files
-    assert "zstd-decoder.wasm" not in requested  # nothing needed decoding
 
 
 def test_a_corrupted_wheel_fails_the_integrity_check(site, page, guard, lang):

@@ -120,12 +120,26 @@ def test_a_reader_who_left_before_the_snapshot_was_kept_is_given_it_on_the_next_
     assert page.evaluate(ENTRY_SHA256, url) == inflated_sha256(built, "snapshot.bin.zst")
 
 
-def test_a_link_judged_slow_is_remembered_by_a_visit_that_cannot_judge_it(site, page, context, server):
+def throttle(context, page, mbit: float):
     cdp = context.new_cdp_session(page)
     cdp.send("Network.enable")
-    rate = 10e6 / 8  # 10 Mbit/s: the snapshot does not pay
+    rate = mbit * 1e6 / 8
     cdp.send("Network.emulateNetworkConditions",
              {"offline": False, "latency": 40, "downloadThroughput": rate, "uploadThroughput": rate})
+    return cdp
+
+
+def test_a_fast_link_is_given_the_snapshot(site, page, context, server):
+    throttle(context, page, 100)  # well above the 20 Mbit/s the snapshot pays from
+    first = downloads(page)
+    visit(page, server + ARTICLE["en"])
+    assert "snapshot.bin.zst" in first
+    assert snapshot_judgement(page) == "true"
+    assert worker_of(page).evaluate(RESTORED)
+
+
+def test_a_link_judged_slow_is_remembered_by_a_visit_that_cannot_judge_it(site, page, context, server):
+    cdp = throttle(context, page, 10)  # 10 Mbit/s: the snapshot does not pay
     first = downloads(page)
     visit(page, server + ARTICLE["en"])
     assert "snapshot.bin.zst" not in first

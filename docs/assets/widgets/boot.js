@@ -14,6 +14,7 @@ const CORE_URL = `${indexURL}pyodide.asm.wasm`;
 const STDLIB_URL = `${indexURL}python_stdlib.zip`;
 const CORE_ZST = "pyodide.asm.wasm.zst";
 const SNAPSHOT_ZST = "snapshot.bin.zst";
+const GLUE_ZST = "pyodide.asm.js.zst";
 const realFetch = self.fetch.bind(self);
 const fileName = (url) => url.split("/").pop();
 
@@ -95,6 +96,19 @@ function unzstd(z) {
   });
 }
 
+// What this boot's downloads have received from the host, and since when (its first request):
+// the link's speed in Mbit/s, for the snapshot's judgement (snapshotPays).
+const received = { bytes: 0, since: 0 };
+function download(url) {
+  received.since ||= performance.now();
+  return realFetch(url);
+}
+function arrived(chunk) {
+  received.bytes += chunk.length;
+  return chunk;
+}
+const linkMbit = () => (received.bytes * 8) / (Math.max(performance.now() - received.since, 1) / 1000) / 1e6;
+
 // The body of a .zst download, inflated as it arrives. A host that already decoded it (one that
 // sends .zst files with Content-Encoding: zstd) gave the plain bytes: those pass through.
 async function inflated(response) {
@@ -103,12 +117,12 @@ async function inflated(response) {
   const body = new ReadableStream({
     start(controller) {
       if (head.done) controller.close();
-      else controller.enqueue(head.value);
+      else controller.enqueue(arrived(head.value));
     },
     async pull(controller) {
       const { done, value } = await reader.read();
       if (done) controller.close();
-      else controller.enqueue(value);
+      else controller.enqueue(arrived(value));
     },
     cancel: (reason) => reader.cancel(reason),
   });
@@ -202,7 +216,7 @@ async function keepForNextVisit() {
 // A build-time compressed file's bytes from the host if they are the ones boot.json names, else null.
 async function downloadedFile(name) {
   try {
-    const [response, want] = await Promise.all([realFetch(indexURL + name), expectedHash(name), zstd().catch(() => null)]);
+    const [response, want] = await Promise.all([download(indexURL + name), expectedHash(name), zstd().catch(() => null)]);
     if (!response.ok || !want) return null;
     const bytes = await collect(await inflated(response));
     if ((await sha256(bytes)) !== want) return null;
@@ -240,7 +254,7 @@ async function storedCore() {
 // bytes, under the wasm MIME type whatever the host sent), and hash-checked on those same bytes.
 async function downloadedCore() {
   try {
-    const [response, want] = await Promise.all([realFetch(`${CORE_URL}.zst`), expectedHash(CORE_ZST), zstd().catch(() => null)]);
+    const [response, want] = await Promise.all([download(`${CORE_URL}.zst`), expectedHash(CORE_ZST), zstd().catch(() => null)]);
     if (!response.ok || !want) return null;
     const [toCompile, toHash] = (await inflated(response)).tee();
     const wasm = new Response(toCompile, { headers: { "content-type": "application/wasm" } });
@@ -258,9 +272,12 @@ async function compiledCore() {
 }
 
 // Pyodide's glue script, evaluated from its inflated bytes (loadPyodide then skips its own copy).
+let linkAtGlue = null; // the link's speed when the glue had been downloaded, if it was
 async function importCoreScript() {
-  const script = await checkedFile("pyodide.asm.js.zst");
+  const script = await checkedFile(GLUE_ZST);
   if (!script) return; // loadPyodide imports pyodide.asm.js itself
+  // Measured now: running the glue holds this thread, and with it the count of arriving bytes.
+  if (downloaded.has(GLUE_ZST)) linkAtGlue = linkMbit();
   const url = URL.createObjectURL(new Blob([script], { type: "text/javascript" }));
   try {
     importScripts(url);
@@ -272,21 +289,22 @@ async function importCoreScript() {
 // The snapshot trades 4.7 MB of download for seconds of CPU (Python's initialisation and the
 // imports of numpy and the widgets, several times longer on a phone or a busy machine): it pays
 // from about 20 Mbit/s up, but not on a slower link, nor when the reader's browser asks to save
-// data. The link is judged by how fast
-// Pyodide's glue came: it downloads beside the core and the standard library, so it gets about
-// a quarter of the link (measured: 2.4 Mbit/s on a 10 Mbit/s link, 10 on a 40 Mbit/s one).
-// A visit whose glue came from the boot cache cannot judge the link: it goes by the judgement
-// of the last visit that could, kept in the boot cache. (Without it, a reader who left before
-// the snapshot was kept, or whose kept copy was dropped, would never be given one again.)
-const SNAPSHOT_PAYS_ABOVE_MBIT = 5;
+// data. The link is judged once Pyodide's glue is in, by every byte this boot's downloads had
+// received by then (counted as they arrive), since it asked for the first: whichever files
+// shared the link, and whenever each began to arrive. That reads low, since the page's own files
+// share the link at first and the first bytes come a round trip after the request (measured at
+// 40 ms: 3-8 Mbit/s on a 10 Mbit/s link, 9-13 on 20, 17-27 on 40), hence a threshold of 12.
+// (Judged by the glue's own speed instead, a host slow to start sending the core left the glue
+// the whole link, and a 10 Mbit/s link looked fast enough.) A visit whose glue came from the
+// boot cache cannot judge the link: it goes by the judgement of the last visit that could, kept
+// in the boot cache. (Without it, a reader who left before the snapshot was kept, or whose kept
+// copy was dropped, would never be given one again.)
+const SNAPSHOT_PAYS_ABOVE_MBIT = 12;
 const JUDGED_URL = `${indexURL}snapshot-pays`;
 async function snapshotPays() {
   if (navigator.connection && navigator.connection.saveData) return false;
-  const [glue] = performance.getEntriesByName(`${indexURL}pyodide.asm.js.zst`);
-  if (!glue) return lastJudgement();
-  if (!glue.transferSize) return true; // from the HTTP cache
-  const seconds = Math.max(glue.responseEnd - glue.responseStart, 1) / 1000;
-  const pays = (glue.encodedBodySize * 8) / seconds / 1e6 > SNAPSHOT_PAYS_ABOVE_MBIT;
+  if (linkAtGlue === null) return lastJudgement();
+  const pays = linkAtGlue > SNAPSHOT_PAYS_ABOVE_MBIT;
   judge(pays);
   return pays;
 }

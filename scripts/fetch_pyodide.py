@@ -9,13 +9,12 @@ import base64
 import gzip
 import hashlib
 import json
+import re
 import shutil
 import subprocess
 import sys
 import zipfile
 from pathlib import Path
-
-import re
 
 import zstandard
 
@@ -29,7 +28,7 @@ PACKAGES = ("numpy",)
 # What make_boot_assets.mjs writes with gzip -9 (Node 20 has no zstd), recompressed as zstd
 # level 19 of the same bytes: 21% fewer than zopfli's gzip (first visit without the snapshot
 # 5.77 -> 4.73 MB, the snapshot 5.94 -> 4.70 MB), and zstd's decoder, in WebAssembly, inflates
-# them 3x as fast as DecompressionStream's gzip. Level 22 is 0.3% smaller and needs a 32 MB
+# them faster than DecompressionStream's gzip (in Node: the core in 38 ms against 111). Level 22 is 0.3% smaller and needs a 32 MB
 # window in the reader's browser for the snapshot, against 19's 8 MB.
 RECOMPRESSED = ("pyodide.asm.wasm.gz", "pyodide.asm.js.gz", "python_stdlib-site.zip.gz", "numpy-files.gz",
                 "snapshot.bin.gz")
@@ -83,7 +82,7 @@ def write_at_once(path: Path, data: bytes):
 
 
 def recompress(path: Path):
-    """`path` (gzip) as `path` without .gz plus .zst, the same content in zstd; `path` removed."""
+    """The gzip file `path` replaced by a zstd file of the same content (name.gz -> name.zst)."""
     packed = path.read_bytes()
     content = gzip.decompress(packed)
     params = zstandard.ZstdCompressionParameters.from_level(ZSTD_LEVEL, source_size=len(content))

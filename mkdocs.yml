@@ -77,6 +77,7 @@ hooks:
   - hooks/search_index.py
   - hooks/language_links.py
   - hooks/material_a11y.py
+  - hooks/palette_switch.py
   - hooks/csp.py
   - hooks/subresource_integrity.py
 
@@ -99,6 +100,7 @@ extra_css:
 
 extra_javascript:
   - assets/javascripts/reader-place.js
+  - assets/javascripts/palette-switch.js
 
 watch:
   - widgets

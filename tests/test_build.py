@@ -228,3 +228,12 @@ def test_every_built_html_file_has_a_csp_that_allows_exactly_its_inline_scripts(
                   for s in re.findall(r"<script>(.*?)</script>", html, re.S)}
         assert inline and inline == {s for s in script_src if s.startswith("'sha256-")}, file
         assert "'unsafe-inline'" not in script_src and "'unsafe-eval'" not in script_src
+
+
+def test_no_stylesheet_has_a_rule_on_the_attribute_materials_palette_sets_at_load(built):
+    # Setting it would restyle every rendered element, twice, in the page's longest task.
+    site, _ = built
+    sheets = list((site / "assets").rglob("*.css"))
+    assert any(p.name.startswith("palette.") for p in sheets)
+    assert [p.name for p in sheets if "data-md-color-switching" in p.read_text(encoding="utf-8")] == []
+    assert ".gl-palette-switching *" in (site / "assets/stylesheets/rendering.css").read_text(encoding="utf-8")

@@ -13,7 +13,7 @@ from types import SimpleNamespace
 import pytest
 from mkdocs.exceptions import PluginError
 
-from hooks import csp, katex_prerender, language_links, material_a11y, vendor_assets, widget_shortcodes
+from hooks import csp, katex_prerender, language_links, material_a11y, palette_switch, vendor_assets, widget_shortcodes
 from hooks.strings import STRINGS
 from tests.conftest import ROOT
 from widgets import api
@@ -373,3 +373,23 @@ def test_the_scripts_follow_the_first_charset_only():
     html = '<head><meta charset="utf-8"></head><body><div data-widget="x"></div><meta charset="utf-8"></body>'
     out = widget_shortcodes.on_post_page(html, SimpleNamespace(url="article/"), None)
     assert out.count("<script") == 3 and out.endswith('<div data-widget="x"></div><meta charset="utf-8"></body>')
+
+
+def palette_css(tmp_path, css):
+    sheets = tmp_path / "assets" / "stylesheets"
+    sheets.mkdir(parents=True)
+    (sheets / "palette.0123abcd.min.css").write_text(css, encoding="utf-8")
+    return SimpleNamespace(site_dir=str(tmp_path)), sheets / "palette.0123abcd.min.css"
+
+
+def test_materials_switching_rule_is_taken_out_and_the_rest_kept(tmp_path):
+    config, path = palette_css(tmp_path, f"a{{color:red}}{palette_switch.RULE}b{{color:blue}}")
+    palette_switch.on_post_build(config)
+    palette_switch.on_post_build(config)  # each language's build runs it: the second finds it done
+    assert path.read_text(encoding="utf-8") == "a{color:red}b{color:blue}"
+
+
+def test_a_switching_rule_written_otherwise_fails_the_build(tmp_path):
+    config, _ = palette_css(tmp_path, "[data-md-color-switching] *{transition:none}")
+    with pytest.raises(PluginError, match="switching rule changed"):
+        palette_switch.on_post_build(config)

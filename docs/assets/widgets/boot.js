@@ -101,6 +101,7 @@ function unzstd(z) {
 const received = { bytes: 0, since: 0 };
 function download(url) {
   received.since ||= performance.now();
+  zstd().catch(() => null); // fetched beside the first download; a failure shows where it is used
   return realFetch(url);
 }
 function arrived(chunk) {
@@ -216,7 +217,7 @@ async function keepForNextVisit() {
 // A build-time compressed file's bytes from the host if they are the ones boot.json names, else null.
 async function downloadedFile(name) {
   try {
-    const [response, want] = await Promise.all([download(indexURL + name), expectedHash(name), zstd().catch(() => null)]);
+    const [response, want] = await Promise.all([download(indexURL + name), expectedHash(name)]);
     if (!response.ok || !want) return null;
     const bytes = await collect(await inflated(response));
     if ((await sha256(bytes)) !== want) return null;
@@ -254,7 +255,7 @@ async function storedCore() {
 // bytes, under the wasm MIME type whatever the host sent), and hash-checked on those same bytes.
 async function downloadedCore() {
   try {
-    const [response, want] = await Promise.all([download(`${CORE_URL}.zst`), expectedHash(CORE_ZST), zstd().catch(() => null)]);
+    const [response, want] = await Promise.all([download(`${CORE_URL}.zst`), expectedHash(CORE_ZST)]);
     if (!response.ok || !want) return null;
     const [toCompile, toHash] = (await inflated(response)).tee();
     const wasm = new Response(toCompile, { headers: { "content-type": "application/wasm" } });

@@ -175,14 +175,37 @@ def test_chinese_search_index_is_segmented_with_jieba(built):
     assert "\u200b" in chinese  # jieba's word boundaries, which lunr splits on
 
 
-def test_the_search_index_is_written_in_utf8_not_in_ascii_escapes(built):
+@pytest.mark.parametrize("path", ["search/search_index.json", "en/search/search_index.json"])
+def test_the_search_index_is_written_in_utf8_not_in_ascii_escapes(built, path):
     # hooks/search_index.py: six bytes for each escaped Chinese character become UTF-8's three.
     site, _ = built
-    raw = (site / "search" / "search_index.json").read_bytes()
+    raw = (site / path).read_bytes()
     index = json.loads(raw.decode("utf-8"))
-    assert "欧拉角".encode() in raw and not re.search(rb"\\u[4-9][0-9a-f]{3}", raw)
+    assert not re.search(rb"\\u[4-9][0-9a-f]{3}", raw)
     assert len(raw) < 1.2 * len(json.dumps(index, ensure_ascii=False, separators=(",", ":")).encode())
-    assert {d["location"].startswith("en/") for d in index["docs"]} == {True, False}  # both languages' pages
+
+
+def test_each_language_has_a_search_index_of_its_own_pages(built):
+    site, _ = built
+    zh = json.loads((site / "search/search_index.json").read_text(encoding="utf-8"))["docs"]
+    en = json.loads((site / "en/search/search_index.json").read_text(encoding="utf-8"))["docs"]
+    # Each holds its language's article, every section of it, located from its language's folder.
+    for docs, title in ((zh, "万向锁"), (en, "Gimbal lock")):
+        assert {d["location"].split("#")[0] for d in docs} == {"", "article/"}
+        titles = [d["title"].replace("\u200b", "") for d in docs if d["location"] == "article/"]  # jieba's word breaks
+        assert len(titles) == 1 and title in titles[0], titles
+        assert len(docs) >= 20
+    assert "欧拉角".encode() in (site / "search/search_index.json").read_bytes()
+    assert not [d for d in zh if d["title"].startswith("Gimbal lock:")]  # the English article's title
+    assert not [d for d in en if "欧拉角" in d["title"].replace("\u200b", "")]
+
+
+@pytest.mark.parametrize("path, base", [("index.html", "."), ("article/index.html", ".."),
+                                        ("en/index.html", "."), ("en/article/index.html", "..")])
+def test_materials_base_is_each_languages_own_folder_where_its_search_index_is(built, path, base):
+    site, _ = built
+    config = re.search(r'<script id="__config" type="application/json">(.*?)</script>', (site / path).read_text(encoding="utf-8"))
+    assert json.loads(config.group(1))["base"] == base
 
 
 def test_math_is_typeset_into_the_html(built):

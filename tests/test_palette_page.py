@@ -27,17 +27,22 @@ def toggle(page):
     return page.locator("form[data-md-component=palette] label:not([hidden])")
 
 
-@pytest.mark.parametrize("lang", HOME)
-def test_a_click_on_the_palette_toggle_switches_the_scheme_with_nothing_animated(site, page, lang):
-    page.emulate_media(color_scheme="light", reduced_motion="no-preference")
+def switch(site, page, lang, scheme, act) -> list:
+    """What the listener saw while `act` switched the palette from `scheme`, once it is over."""
+    page.emulate_media(color_scheme=scheme, reduced_motion="no-preference")
     site.open(HOME[lang])
     page.evaluate(WATCH)
     rest = page.evaluate(AT_REST)
     assert rest not in ("", "0s"), rest  # a link does animate its colour at rest
-    toggle(page).click()
+    act()
     page.wait_for_function(SETTLED)
-    assert page.evaluate("__switches") == [{"scheme": "slate", "duration": "0s"}]
     assert page.evaluate(AT_REST) == rest  # and animates again once the switch is over
+    return page.evaluate("__switches")
+
+
+@pytest.mark.parametrize("lang", HOME)
+def test_a_click_on_the_palette_toggle_switches_the_scheme_with_nothing_animated(site, page, lang):
+    assert switch(site, page, lang, "light", toggle(page).click) == [{"scheme": "slate", "duration": "0s"}]
     toggle(page).click()
     page.wait_for_function(SETTLED)
     assert page.evaluate("__switches")[1] == {"scheme": "default", "duration": "0s"}
@@ -45,12 +50,8 @@ def test_a_click_on_the_palette_toggle_switches_the_scheme_with_nothing_animated
 
 @pytest.mark.parametrize("lang", HOME)
 def test_enter_on_the_palette_toggle_switches_the_scheme_with_nothing_animated(site, page, lang):
-    page.emulate_media(color_scheme="dark", reduced_motion="no-preference")
-    site.open(HOME[lang])
-    page.evaluate(WATCH)
-    rest = page.evaluate(AT_REST)
-    page.locator("form[data-md-component=palette] input").first.focus()  # as Tab lands on it
-    page.keyboard.press("Enter")
-    page.wait_for_function(SETTLED)
-    assert page.evaluate("__switches") == [{"scheme": "default", "duration": "0s"}]
-    assert page.evaluate(AT_REST) == rest
+    def enter():
+        page.locator("form[data-md-component=palette] input").first.focus()  # as Tab lands on it
+        page.keyboard.press("Enter")
+
+    assert switch(site, page, lang, "dark", enter) == [{"scheme": "default", "duration": "0s"}]

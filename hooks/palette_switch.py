@@ -2,9 +2,10 @@
 
 The rule is keyed on an attribute that Material's palette sets on <body> as the page loads
 (data-md-color-switching), not only when the reader switches. Any rule keyed on it makes setting
-it restyle the whole page: two forced passes over every rendered element, inside the evaluation
-of Material's bundle, the page's longest main-thread task (bench/boot.py). The same rule, keyed
-on a class set only when the reader switches, is in rendering.css and palette-switch.js.
+it restyle every rendered element: a forced pass inside the evaluation of Material's bundle, the
+page's longest main-thread task (bench/boot.py), and another when it is removed a frame later.
+The same rule, keyed on a class set only when the reader switches, is in rendering.css and
+palette-switch.js.
 """
 from pathlib import Path
 

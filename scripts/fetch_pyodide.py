@@ -28,8 +28,9 @@ PACKAGES = ("numpy",)
 # What make_boot_assets.mjs writes with gzip -9 (Node 20 has no zstd), recompressed as zstd
 # level 19 of the same bytes: 21% fewer than zopfli's gzip (first visit without the snapshot
 # 5.77 -> 4.73 MB, the snapshot 5.94 -> 4.70 MB), and zstd's decoder, in WebAssembly, inflates
-# them faster than DecompressionStream's gzip (in Node: the core in 38 ms against 111). Level 22 is 0.3% smaller and needs a 32 MB
-# window in the reader's browser for the snapshot, against 19's 8 MB.
+# them faster than DecompressionStream's gzip (in Node: the core in 38 ms against 111). Level 22
+# is 0.3% smaller and needs a 32 MB window in the reader's browser for the snapshot, against
+# 19's 8 MB.
 RECOMPRESSED = ("pyodide.asm.wasm.gz", "pyodide.asm.js.gz", "python_stdlib-site.zip.gz", "numpy-files.gz",
                 "snapshot.bin.gz")
 ZSTD_LEVEL = 19

@@ -73,6 +73,7 @@ plugins:
 hooks:
   - hooks/widget_shortcodes.py
   - hooks/katex_prerender.py
+  - hooks/table_wrap.py
   - hooks/vendor_assets.py
   - hooks/search_index.py
   - hooks/language_links.py

@@ -253,6 +253,14 @@ def test_every_built_html_file_has_a_csp_that_allows_exactly_its_inline_scripts(
         assert "'unsafe-inline'" not in script_src and "'unsafe-eval'" not in script_src
 
 
+@pytest.mark.parametrize("path", ["article/index.html", "en/article/index.html"])
+def test_each_plain_table_of_the_article_has_a_parent_of_its_own(built, path):
+    # Material's scroller then swaps in there, not as a child of the article (hooks/table_wrap.py).
+    site, _ = built
+    html = (site / path).read_text(encoding="utf-8")
+    assert html.count("<table>") == html.count('<div class="gl-table"><table>') == 1
+
+
 def test_no_stylesheet_has_a_rule_on_the_attribute_materials_palette_sets_at_load(built):
     # Setting it would restyle every rendered element, twice, in the page's longest task.
     site, _ = built

@@ -13,7 +13,8 @@ from types import SimpleNamespace
 import pytest
 from mkdocs.exceptions import PluginError
 
-from hooks import csp, katex_prerender, language_links, material_a11y, palette_switch, vendor_assets, widget_shortcodes
+from hooks import (csp, katex_prerender, language_links, material_a11y, palette_switch, table_wrap, vendor_assets,
+                   widget_shortcodes)
 from hooks.strings import STRINGS
 from tests.conftest import ROOT
 from widgets import api
@@ -393,3 +394,27 @@ def test_a_switching_rule_written_otherwise_fails_the_build(tmp_path):
     config, _ = palette_css(tmp_path, "[data-md-color-switching] *{transition:none}")
     with pytest.raises(PluginError, match="switching rule changed"):
         palette_switch.on_post_build(config)
+
+
+def wrap_tables(source):
+    import markdown
+    return markdown.markdown(source, extensions=["tables", "admonition", table_wrap.TableWrap()])
+
+
+TABLE = "| a | b |\n| --- | --- |\n| 1 | 2 |"
+
+
+def test_a_plain_table_at_the_top_of_a_page_gets_a_parent_of_its_own_and_what_follows_stays():
+    html = wrap_tables(f"Before.\n\n{TABLE}\n\nAfter.")
+    assert re.fullmatch(r'<p>Before\.</p>\n<div class="gl-table"><table>\n.*</table></div>\n<p>After\.</p>', html, re.S), html
+    assert html.count("<td>") == 2
+
+
+def test_a_table_with_a_class_or_inside_another_block_is_left_alone():
+    # Material's scroller goes only round tables without a class; inside a block, the swap restyles that block alone.
+    import xml.etree.ElementTree as etree
+    root = etree.fromstring('<div><table class="grid"><tr><td>1</td></tr></table><p>x</p></div>')
+    table_wrap._WrapTables(None).run(root)
+    assert [child.tag for child in root] == ["table", "p"]
+    nested = wrap_tables("!!! note\n\n" + "\n".join("    " + line for line in TABLE.splitlines()))
+    assert '<div class="admonition note">' in nested and "<table>" in nested and "gl-table" not in nested

@@ -56,3 +56,48 @@ def test_the_first_screen_does_not_move_while_it_loads(site, page, lang):
     assert [s for s in shifts if any("gl-widget" in m for m in s["moved"])] == []
     # What moves is small: the engine's status folding to a dot, a web font's swap.
     assert sum(s["value"] for s in shifts) < 0.05, shifts
+
+
+# Every change to the article's own list of children from the moment it has parsed: Material's
+# components mount then, and swapping a child of the article restyles all of it.
+SWAPS = """window.__swaps = [];
+document.addEventListener('readystatechange', () => { if (document.readyState !== 'interactive') return;
+  new MutationObserver(list => { for (const m of list) __swaps.push([...m.removedNodes, ...m.addedNodes].map(n => n.nodeName)); })
+    .observe(document.querySelector('.md-content__inner'), { childList: true }); });"""
+
+# Material's scroller round the plain table, its parent, and the paragraphs before and after it.
+TABLE_BOXES = """() => { const sw = document.querySelector('.md-content__inner table:not([class])').closest('.md-typeset__scrollwrap');
+  const box = e => { const r = e.getBoundingClientRect(); return { left: r.left, right: r.right, top: r.top, bottom: r.bottom }; };
+  const block = sw.parentElement;
+  return { rem: parseFloat(getComputedStyle(document.documentElement).fontSize), scroller: box(sw), parent: box(block),
+           parentIsBlock: block.parentElement.classList.contains('md-content__inner'),
+           table: box(sw.querySelector('table')), text: box(block.previousElementSibling),
+           gapBefore: sw.getBoundingClientRect().top - block.previousElementSibling.getBoundingClientRect().bottom,
+           marginBefore: Math.max(parseFloat(getComputedStyle(block.previousElementSibling).marginBottom), parseFloat(getComputedStyle(sw).marginTop)) }; }"""
+
+
+@pytest.mark.parametrize("lang", ARTICLE)
+def test_materials_table_scroller_swaps_in_without_touching_the_articles_children(site, page, lang):
+    page.add_init_script(SWAPS)
+    site.open(ARTICLE[lang])
+    assert page.locator(".md-content__inner > .gl-table > .md-typeset__scrollwrap > .md-typeset__table > table").count() == 1
+    assert page.evaluate("__swaps") == []
+
+
+@pytest.mark.parametrize("width", [1280, 375])
+@pytest.mark.parametrize("lang", ARTICLE)
+def test_the_plain_table_sits_where_materials_scroller_puts_it(site, page, lang, width):
+    page.set_viewport_size({"width": width, "height": 800})
+    site.open(ARTICLE[lang])
+    # In view, the paragraph before the table and the table are laid out for real, as a reader sees them.
+    page.evaluate("document.querySelector('.md-content__inner > .gl-table').previousElementSibling.scrollIntoView()")
+    page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+    b = page.evaluate(TABLE_BOXES)
+    assert b["parentIsBlock"]
+    # The parent adds nothing: the scroller's margins collapse through it, above as below.
+    assert (b["parent"]["top"], b["parent"]["bottom"]) == (b["scroller"]["top"], b["scroller"]["bottom"])
+    assert b["gapBefore"] == pytest.approx(b["marginBefore"], abs=0.5)
+    # Material's design: the scroller overhangs the text by 0.8rem on each side and pads the table by as much.
+    assert b["scroller"]["left"] == pytest.approx(b["text"]["left"] - 0.8 * b["rem"], abs=0.5)
+    assert b["scroller"]["right"] == pytest.approx(b["text"]["right"] + 0.8 * b["rem"], abs=0.5)
+    assert b["table"]["left"] == pytest.approx(b["text"]["left"], abs=0.5)

@@ -2,8 +2,8 @@
 
 Material wraps every plain table in a horizontal scroller once the page is ready
 (components/content/table). Swapping a child of the article for it made Chromium restyle every
-rendered element of the article, inside Material's DOMContentLoaded handler: a rule of its own
-stylesheet, `mmultiscripts > mprescripts ~ :nth-child(2n)`, puts each child of any element
+rendered element of the article, inside Material's DOMContentLoaded handler: a rule of Chromium's
+own stylesheet, `mmultiscripts > mprescripts ~ :nth-child(2n)`, puts each child of any element
 under watch. Inside a parent of its own, the swap restyles the table alone. rendering.css keeps
 the layout as it was: the parent has no margin and is never skipped; the table (or its
 scroller) inside it is skipped off screen, as the bare table was.

@@ -65,7 +65,7 @@ document.addEventListener('readystatechange', () => { if (document.readyState !=
   new MutationObserver(list => { for (const m of list) __swaps.push([...m.removedNodes, ...m.addedNodes].map(n => n.nodeName)); })
     .observe(document.querySelector('.md-content__inner'), { childList: true }); });"""
 
-# Material's scroller round the plain table, its parent, and the paragraphs before and after it.
+# Material's scroller round the plain table, its parent, the table, and the paragraph before it.
 TABLE_BOXES = """() => { const sw = document.querySelector('.md-content__inner table:not([class])').closest('.md-typeset__scrollwrap');
   const box = e => { const r = e.getBoundingClientRect(); return { left: r.left, right: r.right, top: r.top, bottom: r.bottom }; };
   const block = sw.parentElement;

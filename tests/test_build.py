@@ -262,7 +262,7 @@ def test_each_plain_table_of_the_article_has_a_parent_of_its_own(built, path):
 
 
 def test_no_stylesheet_has_a_rule_on_the_attribute_materials_palette_sets_at_load(built):
-    # Setting it would restyle every rendered element, twice, in the page's longest task.
+    # Setting it would restyle every rendered element in the page's longest task, and again when removed.
     site, _ = built
     sheets = list((site / "assets").rglob("*.css"))
     assert any(p.name.startswith("palette.") for p in sheets)

@@ -11,6 +11,7 @@ theme:
   font: false  # no fonts from elsewhere: the system fonts are used
   features:
     - content.code.copy
+    - navigation.footer  # previous / next links between the pages
     - navigation.sections
     - navigation.top
     - toc.follow
@@ -30,9 +31,14 @@ theme:
         icon: material/weather-sunny
         name: 切换到浅色模式
 
+# The note's article is one page; what goes beyond it is a set of companion pages, in reading order.
 nav:
   - index.md
   - article.md
+  - 原笔记之外:
+      - recovery.md
+      - interpolation.md
+      - no-escape.md
 
 plugins:
   - search:
@@ -52,6 +58,8 @@ plugins:
           name: English
           build: true
           site_name: Gimbal Lock, live
+          nav_translations:
+            原笔记之外: Beyond the note
           site_description: Euler angles and gimbal lock, with every matrix recomputed live by numpy in your browser
           theme:
             palette:
@@ -72,6 +80,7 @@ plugins:
 
 hooks:
   - hooks/widget_shortcodes.py
+  - hooks/moved_anchors.py
   - hooks/katex_prerender.py
   - hooks/table_wrap.py
   - hooks/vendor_assets.py

@@ -1,8 +1,10 @@
 """Boot and update benchmark: the built site against a naive Pyodide page, in one run.
 
 Usage: .venv/bin/python bench/boot.py [--runs N] [--link-runs M] [--links 10,40] [--hosts plain,gzip]
-       [--no-local] [--no-phone]   (make bench)
-Prints a table of median / min / max over N runs, and each figure's ratio to the naive page.
+       [--no-local] [--no-phone] [--no-pages]   (make bench)
+Prints a table of median / min / max over N runs, and each figure's ratio to the naive page;
+then every page's HTML size, element count, longest task and blocking time while it loads, cold
+at 1x CPU, each beside its budget (tests/budgets.py), and the next page's boot after the article.
 The naive page (bench/naive.html) loads Pyodide on the main thread, then numpy, then makes
 the same widgets.api call; both are served by the same local server.
 First-visit rows: an empty cache over a throttled link (DevTools network emulation, 40 ms
@@ -27,9 +29,14 @@ from playwright.sync_api import sync_playwright
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+from tests.budgets import budget, weigh  # noqa: E402
 from tests.conftest import CHROMIUM_FLAGS, build_site  # noqa: E402
+from tests.site_map import ORDER, PAGES, WIDGET_PAGES  # noqa: E402
 
 WIDGET_PAGE, TEXT_PAGE, NAIVE_PAGE = "/article/", "/", "/bench-naive/"
+# The companion pages with widgets, whose first visits are weighed against the naive page too.
+COMPANION_WIDGET_PAGES = [PAGES[name]["zh"] for name in WIDGET_PAGES if name != "article"]
+LONGEST_TASK_MS, BLOCKING_MS = 100, 150  # per-page budgets while loading (issue #28)
 READY_TIMEOUT_MS = 120_000
 DRAG_HZ, DRAG_SECONDS, SINGLE_INPUTS = 60, 2, 30
 REVISIT_AFTER_MS = 3000  # time for the browser to write its code caches after a first visit
@@ -251,6 +258,63 @@ def local_rows(p, launch, base, runs, add):
     browser.close()
 
 
+def page_load(context, url):
+    """A cold load at 1x CPU: the longest main-thread task and the total blocking time from the
+    navigation until the page has loaded and every widget it has is live."""
+    context.add_init_script(PROBE)
+    page = context.new_page()
+    page.goto(url, wait_until="load")
+    all_ready(page)
+    page.wait_for_timeout(200)  # a task still running at the last widget's ready is reported when it ends
+    b = page.evaluate("() => ({ ...__bench, loaded: performance.timing.loadEventEnd - performance.timing.navigationStart })")
+    until = max([b["loaded"], *b["ready"]])
+    tasks = [d for start, d in b["longtasks"] if start <= until]
+    return max(tasks, default=0.0), sum(max(0.0, d - 50) for d in tasks)
+
+
+def page_rows(p, launch, base, site, runs, add):
+    """Every page in both languages, cold: its weight, longest task and blocking time."""
+    browser = p.chromium.launch(**launch)
+    for _ in range(runs):
+        for name in ORDER:
+            for lang in ("zh", "en"):
+                path = PAGES[name][lang]
+                context = browser.new_context()
+                longest, blocking = page_load(context, base + path)
+                context.close()
+                add(("longest", path), name, longest)
+                add(("blocking", path), name, blocking)
+    for name in ORDER:
+        for lang in ("zh", "en"):
+            size, elements = weigh(site / PAGES[name][lang].lstrip("/") / "index.html")
+            add(("weight", PAGES[name][lang]), name, (size, elements))
+    browser.close()
+
+
+def next_page_rows(p, launch, base, runs, add):
+    """The reader goes on from the article to the next page by its footer link: how soon that
+    page's first widget is live, against the same page opened cold in a new context."""
+    browser = p.chromium.launch(**launch)
+    path = PAGES[WIDGET_PAGES[1]]["zh"]
+    for _ in range(runs):
+        context = browser.new_context()
+        context.add_init_script(PROBE)
+        page = context.new_page()
+        page.goto(base + WIDGET_PAGE)
+        all_ready(page)
+        with page.expect_navigation(wait_until="load"):
+            page.click("a.md-footer__link--next")
+        assert page.url.endswith(path), page.url
+        all_ready(page)
+        add(("next", path), "followed", min(page.evaluate("() => __bench.ready")))
+        context.close()
+        context = browser.new_context()
+        times, page = load(context, base + path, "cold")
+        add(("next", path), "cold", times["first"])
+        context.close()
+    browser.close()
+
+
 def link_rows(p, launch, hosts, links, phone, runs, add):
     """First visits over throttled links, per host, site and naive page alternating."""
     browser = p.chromium.launch(**launch)
@@ -260,13 +324,20 @@ def link_rows(p, launch, hosts, links, phone, runs, add):
     for _ in range(runs):
         for host, (base, served) in hosts.items():
             for label, mbit, cpu in conditions:
+                key = f"first visit {label}, {host} host (ms)"
                 for who, path in (("site", WIDGET_PAGE), ("naive", NAIVE_PAGE)):
                     context = browser.new_context()
                     ms, sent = first_visit(context, base + path, mbit, cpu, served)
                     context.close()
-                    add(f"first visit {label}, {host} host (ms)", who, ms)
+                    add(key, who, ms)
                     if cpu == 1 and mbit == links[0]:
                         add(f"bytes on the wire, first visit, {host} host", who, sent)
+                if cpu == 1:  # each companion page with widgets, against this run's naive page
+                    for path in COMPANION_WIDGET_PAGES:
+                        context = browser.new_context()
+                        add(f"{key}, {path}", "site", first_visit(context, base + path, mbit, cpu, served)[0])
+                        context.close()
+                        add(f"{key}, {path}", "naive", ms)
             context = browser.new_context()
             served.clear()
             context.new_page().goto(base + TEXT_PAGE, wait_until="load")
@@ -283,6 +354,7 @@ def main():
     parser.add_argument("--hosts", default="plain,gzip", help="plain (no Content-Encoding) and/or gzip")
     parser.add_argument("--no-local", action="store_true", help="skip the localhost rows")
     parser.add_argument("--no-phone", action="store_true", help="skip the phone row")
+    parser.add_argument("--no-pages", action="store_true", help="skip the per-page and next-page rows")
     args = parser.parse_args()
 
     site = Path(tempfile.mkdtemp(prefix="gimbal-bench-"))
@@ -305,8 +377,12 @@ def main():
     with sync_playwright() as p:
         exe = shutil.which("chromium")
         launch = {"executable_path": exe, "args": CHROMIUM_FLAGS} if exe else {}
+        local = next(iter(hosts.values()))[0]
         if not args.no_local:
-            local_rows(p, launch, next(iter(hosts.values()))[0], args.runs, add)
+            local_rows(p, launch, local, args.runs, add)
+        if not args.no_pages:
+            page_rows(p, launch, local, site, args.runs, add)
+            next_page_rows(p, launch, local, args.runs, add)
         if args.link_runs:
             links = [int(x) for x in args.links.split(",")]
             link_rows(p, launch, hosts, links, not args.no_phone, args.link_runs, add)
@@ -354,6 +430,32 @@ def report(rows, args, builds):
         print(f"{label:60} {med:12.{places}f} {min(site):10.{places}f} {max(site):10.{places}f} {nmed:>13} {ratio:>7}")
     print(f"{'build time, mkdocs build --strict (s), N=' + str(len(builds)):60} {statistics.median(builds):12.2f}"
           f" {min(builds):10.2f} {max(builds):10.2f} {'-':>13} {'-':>7}")
+    if not args.no_pages:
+        report_pages(rows, args)
+
+
+def report_pages(rows, args):
+    print(f"\nEvery page, cold at 1x CPU, median of {args.runs} (budget in brackets; 'over' marks a figure past it)")
+    head = (f"{'page':22} {'HTML kB':>16} {'elements':>18} {'longest task (ms)':>20} {'blocking (ms)':>16}")
+    print(head)
+    print("-" * len(head))
+    mark = lambda value, most: "" if value <= most else " over"
+    for name in ORDER:
+        for lang in ("zh", "en"):
+            path = PAGES[name][lang]
+            (size, elements), = rows[(("weight", path), name)]
+            longest = statistics.median(rows[(("longest", path), name)])
+            blocking = statistics.median(rows[(("blocking", path), name)])
+            most_bytes, most_elements = budget(name)
+            print(f"{path:22} {size / 1e3:7.0f} ({most_bytes / 1e3:3.0f}){mark(size, most_bytes):5}"
+                  f" {elements:7,} ({most_elements:,}){mark(elements, most_elements):5}"
+                  f" {longest:8.1f} ({LONGEST_TASK_MS}){mark(longest, LONGEST_TASK_MS):5}"
+                  f" {blocking:7.1f} ({BLOCKING_MS}){mark(blocking, BLOCKING_MS):5}")
+    for (key, path), who in list(rows):
+        if key == "next" and who == "followed":
+            followed, cold = statistics.median(rows[((key, path), who)]), statistics.median(rows[((key, path), "cold")])
+            print(f"\nnext page {path}, reached by the article's next link: first widget ready in {followed:.0f} ms "
+                  f"(median; opened cold in a new context: {cold:.0f} ms; ratio {followed / cold:.2f})")
 
 
 if __name__ == "__main__":

@@ -4,9 +4,10 @@ from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
 from hooks.markup import MODULES
 from hooks.strings import STRINGS
+from tests.site_map import PAGES, WIDGET_PAGES, page_of
 from widgets import api
 
-ARTICLE = {"zh": "/article/", "en": "/en/article/"}
+ARTICLE = PAGES["article"]
 
 # Everything the runtime may rewrite (cells, live text, chosen messages, SVG and other
 # attributes, each key with every element that shows it), and the sliders' and fields' values.
@@ -157,10 +158,10 @@ def prerendered(browser, url: str, name: str) -> dict:
 
 
 def open_live(browser, site, lang: str, name: str, params: dict):
-    """Open the article in `lang` and check the widget's first live state: CPython's for
+    """Open the widget's page in `lang` and check the widget's first live state: CPython's for
     `params`, and the same as the prerendered one. Returns (page, widget, that state)."""
-    before = prerendered(browser, site.url + ARTICLE[lang], name)
-    page = site.open(ARTICLE[lang])
+    before = prerendered(browser, site.url + page_of(name, lang), name)
+    page = site.open(page_of(name, lang))
     widget = page.locator(f'[data-widget="{name}"]').first
     live = assert_matches(widget, name, params, "live start")
     assert live == before, "prerendered state differs from the live one"
@@ -204,3 +205,13 @@ def press(page, widget, name: str, key: str, times: int = 1):
 def nudge(page, widget, deltas: str):
     widget.locator(f"button[data-nudge='{deltas}']").click()
     settle(page)
+
+
+def each_widget_page(site, lang: str):
+    """Open each page that has widgets in turn, the article first; yields each one's name once
+    its widgets are live, so that a check of every widget covers those of the companion pages."""
+    for where in WIDGET_PAGES:
+        page = site.open(PAGES[where][lang])
+        yield where
+        # Leaving while a font the check made visible still loads would abort it (a failed request).
+        page.evaluate("() => document.fonts.ready.then(() => true)")

@@ -8,11 +8,12 @@ import pytest
 from playwright.sync_api import expect
 
 from tests.conftest import ROOT
-from tests.pages import ARTICLE, messages, settle
+from tests.pages import ARTICLE, messages, settle, show_every_block
+from tests.site_map import PAGES as SITE
 
 pytestmark = pytest.mark.page
 AXE = (ROOT / "node_modules" / "axe-core" / "axe.min.js").read_text(encoding="utf-8")
-PAGES = ["/", "/article/", "/en/", "/en/article/"]
+PAGES = [paths[lang] for paths in SITE.values() for lang in ("zh", "en")]
 
 
 @pytest.mark.parametrize("scheme", ["light", "dark"])
@@ -23,8 +24,13 @@ def test_no_serious_or_critical_axe_violations(site, page, path, scheme):
     site.open(path)
     expected = "slate" if scheme == "dark" else "default"
     assert page.locator("body").get_attribute("data-md-color-scheme") == expected
+    # Every block laid out, as a reader scrolling by sees it: in a block that content-visibility
+    # skips, Material's buttons have not yet faded (125 ms) from the light scheme's colours.
+    show_every_block(page)
+    page.wait_for_function("() => document.getAnimations().every(a => !(a instanceof CSSTransition))")
     result = page.evaluate("() => axe.run(document, { resultTypes: ['violations'] })")
-    bad = [f"{v['id']} ({v['impact']}): {v['help']} — " + "; ".join(n["target"][0] for n in v["nodes"][:4])
+    bad = [f"{v['id']} ({v['impact']}): {v['help']} — " + "; ".join(
+               f"{n['target'][0]} ({n['failureSummary']})" for n in v["nodes"][:4])
            for v in result["violations"] if v["impact"] in ("serious", "critical")]
     assert bad == [], "\n".join(bad)
 
@@ -52,8 +58,8 @@ def test_a_step_is_spoken_once_and_the_lock_note_is_announced(site, page, lang):
     said = messages("figure-stepper", lang)
     widget = page.locator("#figure-stepper-5")
     slider = widget.locator('input[type="range"][name="step"]')
-    region = widget.locator(".gl-step-say")
-    note = widget.locator(".gl-lock-note")
+    region = widget.locator(".gl-step-say:not([data-reserve])")
+    note = widget.locator(".gl-lock-note:not([data-reserve])")
     assert note.get_attribute("aria-live") == "polite" and note.text_content() == said["fig5-locked"]
     assert region.get_attribute("aria-live") == "polite"
     slider.focus()  # the slider speaks the step itself (its valuetext); the region is silent

@@ -10,11 +10,14 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from hooks.markup import MODULES
+from tests.site_map import ORDER
 from widgets import api
 from widgets.interpolation import PRESETS
 
 ROOT = Path(__file__).resolve().parent.parent
-ARTICLE = {lang: (ROOT / "docs" / f"article.{lang}.md").read_text(encoding="utf-8") for lang in ("zh", "en")}
+# The article and its companion pages, one text per language.
+ARTICLE = {lang: "\n".join((ROOT / "docs" / f"{page}.{lang}.md").read_text(encoding="utf-8") for page in ORDER)
+           for lang in ("zh", "en")}
 
 
 def hamilton(p, q):

@@ -9,6 +9,7 @@ from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation, Slerp
 
 from tests.conftest import ROOT
+from tests.site_map import ORDER
 from widgets.rotations import euler_matrix, rot
 
 angle = st.floats(-np.pi, np.pi, allow_nan=False)
@@ -229,7 +230,8 @@ FORMULAS = [
 
 def test_every_formula_is_checked():
     for lang in ("zh", "en"):
-        md = (ROOT / "docs" / f"article.{lang}.md").read_text(encoding="utf-8")
+        # The article and its companion pages: every display formula of the site.
+        md = "\n".join((ROOT / "docs" / f"{page}.{lang}.md").read_text(encoding="utf-8") for page in ORDER)
         shown = re.findall(r"^\$\$\n(.*?)\n\$\$$", md, re.M | re.S)
         matched = [[start for start, _ in FORMULAS if tex.startswith(start)] for tex in shown]
         assert [len(m) for m in matched] == [1] * len(shown), [tex[:60] for tex, m in zip(shown, matched) if len(m) != 1]

@@ -7,8 +7,10 @@ import re
 import pytest
 
 from tests.conftest import ROOT, unzstd
+from tests import site_map
 
-PAGES = ["index.html", "article/index.html", "en/index.html", "en/article/index.html"]
+# Every page of the site, in both languages, as a built file.
+PAGES = [f"{site_map.PAGES[p][lang].lstrip('/')}index.html" for lang in ("zh", "en") for p in site_map.ORDER]
 LOADED = re.compile(r'<(?:script|link|img|source|iframe)\b[^>]*\b(?:src|href)="([^"]+)"')
 
 
@@ -190,9 +192,9 @@ def test_each_language_has_a_search_index_of_its_own_pages(built):
     site, _ = built
     zh = json.loads((site / "search/search_index.json").read_text(encoding="utf-8"))["docs"]
     en = json.loads((site / "en/search/search_index.json").read_text(encoding="utf-8"))["docs"]
-    # Each holds its language's article, every section of it, located from its language's folder.
+    # Each holds its language's pages, every section of them, located from its language's folder.
     for docs, title in ((zh, "万向锁"), (en, "Gimbal lock")):
-        assert {d["location"].split("#")[0] for d in docs} == {"", "article/"}
+        assert {d["location"].split("#")[0] for d in docs} == {site_map.PAGES[p]["zh"].lstrip("/") for p in site_map.ORDER}
         titles = [d["title"].replace("\u200b", "") for d in docs if d["location"] == "article/"]  # jieba's word breaks
         assert len(titles) == 1 and title in titles[0], titles
         assert len(docs) >= 20
@@ -201,8 +203,9 @@ def test_each_language_has_a_search_index_of_its_own_pages(built):
     assert not [d for d in en if "欧拉角" in d["title"].replace("\u200b", "")]
 
 
-@pytest.mark.parametrize("path, base", [("index.html", "."), ("article/index.html", ".."),
-                                        ("en/index.html", "."), ("en/article/index.html", "..")])
+@pytest.mark.parametrize("path, base", [("index.html", "."), ("article/index.html", ".."), ("recovery/index.html", ".."),
+                                        ("en/index.html", "."), ("en/article/index.html", ".."),
+                                        ("en/no-escape/index.html", "..")])
 def test_materials_base_is_each_languages_own_folder_where_its_search_index_is(built, path, base):
     site, _ = built
     config = re.search(r'<script id="__config" type="application/json">(.*?)</script>', (site / path).read_text(encoding="utf-8"))

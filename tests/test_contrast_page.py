@@ -6,7 +6,7 @@ import colorsys
 import pytest
 
 from tests.contrast import contrast, contrasts
-from tests.pages import ARTICLE, settle, show_every_block
+from tests.pages import ARTICLE, each_widget_page, settle, show_every_block
 
 pytestmark = pytest.mark.page
 TEXT, GRAPHIC = 4.5, 3.0  # AA for body-size text; for a focus indicator
@@ -26,13 +26,21 @@ def open_article(site, page, lang, scheme):
 
 @pytest.mark.parametrize("lang", ARTICLE)
 def test_widget_buttons_keep_readable_text_when_hovered_and_focused(site, page, lang, scheme):
-    open_article(site, page, lang, scheme)
-    # A disabled button (a stepper at its end) is exempt from contrast (WCAG 1.4.3).
-    # Read in one call per state (a query and a read per button and state were most of this
-    # test's time); only hovering needs the mouse on each button in turn.
+    checked = 0
+    for where in each_widget_page(site, lang):
+        show_every_block(page)
+        assert page.locator("body").get_attribute("data-md-color-scheme") == ("slate" if scheme == "dark" else "default")
+        checked += buttons_are_readable(page, where)
+    assert checked >= 20
+
+
+def buttons_are_readable(page, where: str) -> int:
+    """Every enabled widget button on the page at rest, hovered and focused; how many there were.
+    A disabled button (a stepper at its end) is exempt from contrast (WCAG 1.4.3). Read in one
+    call per state (a query and a read per button and state were most of this test's time); only
+    hovering needs the mouse on each button in turn."""
     buttons = page.locator(".gl-widget .md-button:visible:not([aria-disabled='true'])")
-    labels = [f"{t!r} #{i}" for i, t in enumerate(buttons.all_text_contents())]
-    assert len(labels) >= 20
+    labels = [f"{where}: {t!r} #{i}" for i, t in enumerate(buttons.all_text_contents())]
     for label, got in zip(labels, contrasts(buttons)):
         assert got >= TEXT, f"{label} at rest"
     buttons.evaluate_all("els => els.forEach((el, i) => { el.dataset.contrastCheck = i; })")
@@ -44,6 +52,7 @@ def test_widget_buttons_keep_readable_text_when_hovered_and_focused(site, page, 
     focused = contrasts(buttons, focus=True)
     for label, got in zip(labels, focused):
         assert got >= TEXT, f"{label} focused"
+    return len(labels)
 
 
 @pytest.mark.parametrize("lang", ARTICLE)

@@ -13,12 +13,13 @@ from scipy.spatial.transform import Rotation, Slerp
 
 from tests.engines import SELECT_ALL, launch
 from tests.oracles import chain, rotation
-from tests.pages import ARTICLE, messages
+from tests.pages import messages
+from tests.site_map import PAGES, WIDGET_PAGES, page_of
 from tests.watched_site import WatchedSite
 
 pytestmark = [pytest.mark.page, pytest.mark.engines]
 LANGS = ("zh", "en")
-TEXT_PAGES = {"zh": "/", "en": "/en/"}
+TEXT_PAGES = ("index", "no-escape")  # pages with no widget
 LIVE_S = 120  # a cold boot in WebKitGTK on a loaded machine
 SHOW_S = 30
 
@@ -65,7 +66,13 @@ STEPPERS = [("figure-stepper-2", rotation("X", [40])), ("figure-stepper-3", rota
             ("figure-stepper-4", np.eye(3)), ("figure-stepper-5", rotation("X", [30])),
             ("figure-stepper-6", np.eye(3)), ("figure-stepper-7", rotation("Z", [30])),
             ("figure-stepper-8", rotation("X", [30]))]
-WIDGET_COUNT = 17
+# The widgets of each page that has some (17 in all).
+WIDGET_COUNT = {"article": 15, "recovery": 1, "interpolation": 1}
+
+
+def on(where: str, lang: str, cases: list) -> list:
+    """The cases, or steppers, whose widget is on that page."""
+    return [c for c in cases if page_of(c[0].rsplit("-", 1)[0], lang) == PAGES[where][lang]]
 
 STATES = "() => [...document.querySelectorAll('[data-widget]')].map(w => w.dataset.state)"
 CELLS = """id => Object.fromEntries([...document.getElementById(id).querySelectorAll('[data-matrix]')].map(
@@ -107,7 +114,7 @@ def until(browser, check, what: str, wait_s: float = SHOW_S):
         time.sleep(0.05)
 
 
-def open_live(browser, path: str):
+def open_live(browser, path: str, count: int):
     browser.goto(browser.site.url + path)
     try:
         until(browser, lambda: set(browser.call(STATES)) == {"ready"}, f"every widget of {path} to go live", LIVE_S)
@@ -116,7 +123,7 @@ def open_live(browser, path: str):
         raise AssertionError(f"{late}\nstates: {browser.call(STATES)}\nstatus: {status}\n"
                              f"errors: {browser.errors(browser.site.url)}") from None
     states = browser.call(STATES)
-    assert len(states) == WIDGET_COUNT, states
+    assert len(states) == count, states
 
 
 def near(shown: dict, want: dict) -> bool:
@@ -158,15 +165,16 @@ def press_previous(browser, wid: str):
 @pytest.mark.parametrize("lang", LANGS)
 def test_every_widget_goes_live_and_its_first_interaction_shows_scipys_numbers(watched, lang):
     browser = watched
-    open_live(browser, ARTICLE[lang])
-    for wid, name, value, want in CASES:
-        type_into(browser, wid, name, value)
-        assert_shows(browser, wid, want, f"{name} = {value} typed")
-        assert browser.call(FIELD, [wid, name])["message"] is None, wid
-    for wid, first in STEPPERS:
-        press_previous(browser, wid)
-        until(browser, lambda: browser.call(IDLE, wid) and list(browser.call(TEXTS, wid).values()) == columns(first),
-              f"{wid} to step back")
+    for where in WIDGET_PAGES:
+        open_live(browser, PAGES[where][lang], WIDGET_COUNT[where])
+        for wid, name, value, want in on(where, lang, CASES):
+            type_into(browser, wid, name, value)
+            assert_shows(browser, wid, want, f"{name} = {value} typed")
+            assert browser.call(FIELD, [wid, name])["message"] is None, wid
+        for wid, first in on(where, lang, STEPPERS):
+            press_previous(browser, wid)
+            until(browser, lambda: browser.call(IDLE, wid) and list(browser.call(TEXTS, wid).values()) == columns(first),
+                  f"{wid} to step back")
 
 
 # Bad input, typed key by key: letters in every widget's field (refused key by key, so nothing is
@@ -177,54 +185,58 @@ BAD = [(wid, name, "abc", "input-bad") for wid, name, _, _ in CASES] + [("interp
 @pytest.mark.parametrize("lang", LANGS)
 def test_bad_input_gets_its_translated_message_and_keeps_the_numbers(watched, lang):
     browser = watched
-    open_live(browser, ARTICLE[lang])
-    for wid, name, text, key in BAD:
-        before = browser.call(CELLS, wid)
-        field = browser.call(FIELD, [wid, name])
-        type_into(browser, wid, name, text)
-        key = field[key] if key == "input-range" else key  # a quaternion's field has its own range message
-        said = messages(wid.rsplit("-", 1)[0], lang)[key].replace("{lo}", field["min"]).replace("{hi}", field["max"])
-        until(browser, lambda: browser.call(FIELD, [wid, name])["message"] == said, f"{wid}'s message for {text!r}")
-        now = browser.call(FIELD, [wid, name])
-        if key == "input-bad":  # refused keys never reach the field: it keeps its number, which is valid
-            assert (now["value"], now["invalid"]) == (field["value"], None), wid
-        else:  # a number out of range stays in the field, marked invalid
-            assert (now["value"], now["invalid"]) == (text, "true"), wid
-        assert browser.call(CELLS, wid) == before, wid
-        type_into(browser, wid, name, field["value"])
-        browser.keys(f'#{wid} input[type="number"][name="{name}"]', "Tab")  # leaving the field clears its message
-        # Headless Firefox's document never has focus, so it fires no blur: there only the numbers are checked.
-        if browser.call("() => document.hasFocus()"):
-            until(browser, lambda: browser.call(FIELD, [wid, name])["message"] is None, f"{wid}'s message to go")
-        until(browser, lambda: browser.call(IDLE, wid) and browser.call(CELLS, wid) == before, f"{wid} to show its numbers again")
+    for where in WIDGET_PAGES:
+        open_live(browser, PAGES[where][lang], WIDGET_COUNT[where])
+        for wid, name, text, key in on(where, lang, BAD):
+            before = browser.call(CELLS, wid)
+            field = browser.call(FIELD, [wid, name])
+            type_into(browser, wid, name, text)
+            key = field[key] if key == "input-range" else key  # a quaternion's field has its own range message
+            said = messages(wid.rsplit("-", 1)[0], lang)[key].replace("{lo}", field["min"]).replace("{hi}", field["max"])
+            until(browser, lambda: browser.call(FIELD, [wid, name])["message"] == said, f"{wid}'s message for {text!r}")
+            now = browser.call(FIELD, [wid, name])
+            if key == "input-bad":  # refused keys never reach the field: it keeps its number, which is valid
+                assert (now["value"], now["invalid"]) == (field["value"], None), wid
+            else:  # a number out of range stays in the field, marked invalid
+                assert (now["value"], now["invalid"]) == (text, "true"), wid
+            assert browser.call(CELLS, wid) == before, wid
+            type_into(browser, wid, name, field["value"])
+            browser.keys(f'#{wid} input[type="number"][name="{name}"]', "Tab")  # leaving the field clears its message
+            # Headless Firefox's document never has focus, so it fires no blur: there only the numbers are checked.
+            if browser.call("() => document.hasFocus()"):
+                until(browser, lambda: browser.call(FIELD, [wid, name])["message"] is None, f"{wid}'s message to go")
+            until(browser, lambda: browser.call(IDLE, wid) and browser.call(CELLS, wid) == before, f"{wid} to show its numbers again")
 
 
 @pytest.mark.parametrize("lang", LANGS)
 def test_a_link_sets_every_widget_it_names(watched, lang):
     browser = watched
-    query = "&".join(f"{wid}.{name}={value}" for wid, name, value, _ in CASES)
-    steps = "&".join(f"{wid}.step=1" for wid, first in STEPPERS if not np.allclose(first, np.eye(3)))
-    open_live(browser, f"{ARTICLE[lang]}?{query}&{steps}")
-    for wid, name, value, want in CASES:
-        assert_shows(browser, wid, want, f"{name} = {value} from the link")
-        assert float(browser.call(FIELD, [wid, name])["value"]) == float(value), wid
-    for wid, first in STEPPERS:
-        if not np.allclose(first, np.eye(3)):
-            until(browser, lambda: list(browser.call(TEXTS, wid).values()) == columns(first), f"{wid} at step 1")
+    for where in WIDGET_PAGES:
+        cases, steppers = on(where, lang, CASES), on(where, lang, STEPPERS)
+        query = "&".join([f"{wid}.{name}={value}" for wid, name, value, _ in cases] +
+                         [f"{wid}.step=1" for wid, first in steppers if not np.allclose(first, np.eye(3))])
+        open_live(browser, f"{PAGES[where][lang]}?{query}", WIDGET_COUNT[where])
+        for wid, name, value, want in cases:
+            assert_shows(browser, wid, want, f"{name} = {value} from the link")
+            assert float(browser.call(FIELD, [wid, name])["value"]) == float(value), wid
+        for wid, first in steppers:
+            if not np.allclose(first, np.eye(3)):
+                until(browser, lambda: list(browser.call(TEXTS, wid).values()) == columns(first), f"{wid} at step 1")
 
 
 @pytest.mark.parametrize("lang", LANGS)
 def test_a_text_page_loads_cleanly_and_starts_no_python(watched, lang):
     browser = watched
-    browser.goto(browser.site.url + TEXT_PAGES[lang])
-    assert browser.call("() => document.documentElement.lang") == lang
-    assert browser.call("() => document.querySelectorAll('[data-widget]').length") == 0
+    for where in TEXT_PAGES:
+        browser.goto(browser.site.url + PAGES[where][lang])
+        assert browser.call("() => document.documentElement.lang") == lang
+        assert browser.call("() => document.querySelectorAll('[data-widget]').length") == 0
     assert not [p for p in browser.site.requested() if "/assets/pyodide/" in p or "worker.js" in p]
 
 
 def test_the_watch_catches_a_console_error_a_csp_violation_and_a_missing_file(engine):
     engine.site.problems()
-    engine.goto(engine.site.url + TEXT_PAGES["en"])
+    engine.goto(engine.site.url + PAGES["index"]["en"])
     engine.call("""() => { console.error('planted error');
       const s = document.createElement('script'); s.textContent = 'window.x = 1'; document.body.append(s);
       return fetch('/no-such-file').then(r => r.status); }""")

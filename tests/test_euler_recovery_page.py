@@ -8,7 +8,8 @@ import pytest
 from playwright.sync_api import expect
 from scipy.spatial.transform import Rotation
 
-from tests.pages import ARTICLE, assert_matches, fill, messages, open_live, params_of, read, settle
+from tests.site_map import page_of
+from tests.pages import assert_matches, fill, messages, open_live, params_of, read, settle
 from widgets import api
 
 pytestmark = pytest.mark.page
@@ -118,7 +119,7 @@ BAD = {
 
 @pytest.mark.parametrize("lang", ("zh", "en"))
 def test_bad_input_and_the_zero_quaternion_get_a_translated_message_never_nan(site, lang):
-    page = site.open(ARTICLE[lang])
+    page = site.open(page_of(NAME, lang))
     widget = page.locator(f'[data-widget="{NAME}"]').first
     t = messages(NAME, lang)
     message = widget.locator('[data-role="message"]')
@@ -156,7 +157,7 @@ def test_bad_input_and_the_zero_quaternion_get_a_translated_message_never_nan(si
 
 @pytest.mark.parametrize("lang", ("zh", "en"))
 def test_the_object_figure_is_described_live_with_its_lock_state(site, lang):
-    page = site.open(ARTICLE[lang])
+    page = site.open(page_of(NAME, lang))
     widget = page.locator(f'[data-widget="{NAME}"]').first
     figure = widget.locator('svg[data-role="arcball"]')
     t = messages(NAME, lang)
@@ -180,7 +181,7 @@ def test_a_link_carries_the_quaternion_and_the_sequence(site, lang):
     # The quaternion's fields have no slider: a link once set the order but dropped q silently.
     linked = {"qw": 0.3, "qx": 0.1, "qy": -0.2, "qz": 0.9, "order": "yxz", "frame": "extrinsic"}
     query = "&".join(f"euler-recovery-1.{k}={v}" for k, v in linked.items())
-    page = site.open(f"{ARTICLE[lang]}?{query}")
+    page = site.open(f"{page_of(NAME, lang)}?{query}")
     widget = page.locator("#euler-recovery-1")
     settle(page)
     assert params_of(widget) == linked

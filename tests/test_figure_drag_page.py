@@ -6,6 +6,7 @@ text on the way."""
 import pytest
 
 from tests.pages import ARTICLE, params_of, settle
+from tests.site_map import page_of
 
 pytestmark = pytest.mark.page
 WIDTH, HEIGHT = 375, 812
@@ -45,8 +46,8 @@ def centre_of(page, wid: str, css: str) -> dict:
 
 
 def at_the_figure(site, page, lang: str, wid: str, css: str) -> tuple:
-    """The article open with the figure in the middle of the screen: its centre, its state, scrollY."""
-    site.open(ARTICLE[lang])
+    """The figure's page open with it in the middle of the screen: its centre, its state, scrollY."""
+    site.open(page_of(wid.rsplit("-", 1)[0], lang))
     at = centre_of(page, wid, css)
     return at, figure_state(page, wid, css), page.evaluate("() => scrollY")
 
@@ -72,7 +73,7 @@ def test_a_horizontal_drag_on_a_figure_turns_it_and_does_not_scroll(site, page, 
 
 @pytest.mark.parametrize("wid,css", FIGURES)
 def test_a_mouse_drag_turns_the_figure_either_way_and_selects_no_text(site, page, wid, css):
-    site.open(ARTICLE["en"])
+    site.open(page_of(wid.rsplit("-", 1)[0], "en"))
     at = centre_of(page, wid, css)
     for dx, dy in ((0, 80), (80, 0)):  # vertical and horizontal: a mouse never scrolls the page
         before = figure_state(page, wid, css)

@@ -7,9 +7,10 @@ import pytest
 
 from tests.conftest import wait_state
 from tests.pages import ARTICLE, rendered_text
+from tests.site_map import PAGES as SITE
 
 pytestmark = pytest.mark.page
-PAGES = ["/", "/article/", "/en/", "/en/article/"]
+PAGES = [paths[lang] for paths in SITE.values() for lang in ("zh", "en")]
 
 
 @pytest.fixture(scope="module")
@@ -36,6 +37,12 @@ def test_served_from_a_sub_path_by_plain_http_server(page, guard, subpath_server
     page.locator(".md-select__link", has_text="English" if lang == "zh" else "中文").click()
     page.wait_for_url(subpath_server + other)
     wait_state(page, "ready")
+
+
+def test_an_old_link_is_forwarded_within_the_sub_path(page, guard, subpath_server):
+    guard.allow(r"request failed: \S+/article/ net::ERR_ABORTED")  # the forwarding stops the old page's download
+    page.goto(f"{subpath_server}/article/#apollo-11", wait_until="commit")
+    page.wait_for_url(f"{subpath_server}{SITE['no-escape']['zh']}#apollo-11", wait_until="load")
 
 
 @pytest.mark.parametrize("path", PAGES)

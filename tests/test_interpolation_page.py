@@ -6,7 +6,8 @@ import pytest
 from playwright.sync_api import expect
 from scipy.spatial.transform import Rotation, Slerp
 
-from tests.pages import ARTICLE, assert_matches, fill, matrices, messages, open_live, params_of, press, settle
+from tests.site_map import page_of
+from tests.pages import assert_matches, fill, matrices, messages, open_live, params_of, press, settle
 from widgets import api
 from widgets.interpolation import PRESETS
 
@@ -68,7 +69,7 @@ def test_interpolation_follows_its_controls_and_equals_cpython_and_scipy(browser
 
 @pytest.mark.parametrize("lang", ("zh", "en"))
 def test_a_bad_time_gets_its_translated_message(site, lang):
-    page = site.open(ARTICLE[lang])
+    page = site.open(page_of(NAME, lang))
     widget = page.locator(f'[data-widget="{NAME}"]').first
     t = messages(NAME, lang)
     before = matrices(widget)
@@ -87,7 +88,7 @@ def test_a_bad_time_gets_its_translated_message(site, lang):
 
 @pytest.mark.parametrize("lang", ("zh", "en"))
 def test_both_figures_are_described_live_with_the_angle_their_path_turns(site, lang):
-    page = site.open(ARTICLE[lang])
+    page = site.open(page_of(NAME, lang))
     widget = page.locator(f'[data-widget="{NAME}"]').first
     t = messages(NAME, lang)
 

@@ -36,7 +36,8 @@ def tables(md):
 
 
 def prose(md):
-    """Paragraphs of text: no math blocks, code, shortcodes, headings ids or link targets."""
+    """Paragraphs of text: no front matter, math blocks, code, shortcodes, headings ids or link targets."""
+    md = re.sub(r"\A---\n.*?\n---\n", "", md, flags=re.S)
     md = re.sub(r"^\$\$\n.*?\n\$\$$", "", md, flags=re.M | re.S)
     md = re.sub(r"```.*?```", "", md, flags=re.S)
     md = re.sub(r"<!--.*?-->|\$[^$\n]+\$|\{#[^}]+\}|\]\([^)]*\)|`[^`]*`|https?://\S+", "", md)
@@ -81,6 +82,16 @@ def test_the_notation_table_gives_each_angle_its_axis_symbols_and_ring():
                                              [r"$\theta_3$", r"$\beta$"]]
     assert [row[3] for row in table[2:]] == [["$a_3$", r"$\alpha$"], ["$a_2$"], ["$a_1$", r"$\beta$"]]
     assert [row[4] for row in table[2:]] == [["$R_x$"], ["$R_y$"], ["$R_z$"]]
+
+
+def front_matter(md):
+    found = re.match(r"\A---\n(.*?)\n---\n", md, re.S)
+    return found.group(1) if found else ""
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_same_front_matter(page):
+    assert front_matter(source(page, "zh")) == front_matter(source(page, "en"))
 
 
 @pytest.mark.parametrize("page", PAGES)

@@ -3,29 +3,29 @@ the live controls and closed Python disclosures are not, a widget may break acro
 of leaving a hole, and the dark palette's pale colours give way to the light ones on paper."""
 import pytest
 
-from tests.pages import ARTICLE
+from tests.pages import ARTICLE, each_widget_page
 
 pytestmark = pytest.mark.page
 
 
 @pytest.mark.parametrize("lang", ARTICLE)
 def test_print_shows_figures_and_matrices_but_no_controls(site, page, lang):
-    site.open(ARTICLE[lang])
     page.emulate_media(media="print")
-    controls = page.locator(".md-content input, .md-content select, .md-content button")
-    assert controls.count() > 50
-    shown = [c.evaluate("el => el.outerHTML.slice(0, 80)") for c in controls.all() if c.is_visible()]
-    assert shown == [], shown[:5]
-    for text in page.locator(".gl-widget [data-role='status'], .gl-widget .gl-hint").all():
-        assert not text.is_visible(), text.text_content()
-    for kind in ("svg.gl-figure", "[data-matrix]", ".gl-widget figcaption"):
-        items = page.locator(f".md-content {kind}")
-        assert items.count() > 0 and all(i.is_visible() for i in items.all()), kind
-    # Whole widgets may split between pages; only a figure or a matrix is kept in one piece.
-    for box in page.locator(".gl-widget, .gl-widget figure.gl-stepper").all():
-        assert box.evaluate("el => getComputedStyle(el).breakInside") == "auto"
-    for piece in page.locator("svg.gl-figure, .gl-matrix-box").all():
-        assert piece.evaluate("el => getComputedStyle(el).breakInside") == "avoid"
+    for where in each_widget_page(site, lang):
+        controls = page.locator(".md-content input, .md-content select, .md-content button")
+        assert controls.count() > (50 if where == "article" else 5), where
+        shown = [c.evaluate("el => el.outerHTML.slice(0, 80)") for c in controls.all() if c.is_visible()]
+        assert shown == [], shown[:5]
+        for text in page.locator(".gl-widget [data-role='status'], .gl-widget .gl-hint").all():
+            assert not text.is_visible(), text.text_content()
+        for kind in ("svg.gl-figure", "[data-matrix]", ".gl-widget figcaption"):
+            items = page.locator(f".md-content {kind}")
+            assert items.count() > 0 and all(i.is_visible() for i in items.all()), kind
+        # Whole widgets may split between pages; only a figure or a matrix is kept in one piece.
+        for box in page.locator(".gl-widget, .gl-widget figure.gl-stepper").all():
+            assert box.evaluate("el => getComputedStyle(el).breakInside") == "auto"
+        for piece in page.locator("svg.gl-figure, .gl-matrix-box").all():
+            assert piece.evaluate("el => getComputedStyle(el).breakInside") == "avoid"
 
 
 # The widgets' colours, as custom properties on the body (where Material's palette sets its scheme).
@@ -48,7 +48,7 @@ def test_print_in_the_dark_palette_uses_the_light_palettes_colours_on_white_pape
 def test_print_leaves_out_the_closed_python_disclosures_and_keeps_an_open_one(site, page, lang):
     site.open(ARTICLE[lang])
     disclosures = page.locator(".gl-widget details.gl-python")
-    assert disclosures.count() >= 9  # one per widget that shows matrices
+    assert disclosures.count() >= 7  # one per widget of the article that shows matrices
     disclosures.first.evaluate("d => d.open = true")
     page.emulate_media(media="print")
     shown = [d.is_visible() for d in disclosures.all()]

@@ -5,7 +5,7 @@ Chrome style and lay out that part there and then, one widget after another. Nor
 screen move while the page loads."""
 import pytest
 
-from tests.pages import ARTICLE
+from tests.pages import ARTICLE, each_widget_page
 
 pytestmark = pytest.mark.page
 
@@ -30,22 +30,21 @@ SKIPPED_PARTS = """() => [...document.querySelectorAll('[data-widget]')].map(w =
 
 @pytest.mark.parametrize("lang", ARTICLE)
 def test_no_form_field_is_inside_a_part_that_content_visibility_skips(site, page, lang):
-    site.open(ARTICLE[lang])
-    fields = page.evaluate(FIELDS)
+    fields = [f for _ in each_widget_page(site, lang) for f in page.evaluate(FIELDS)]
     assert len(fields) >= 70, fields  # every widget's sliders, number fields and selects
     assert [f for f in fields if f["skipped"]] == []
 
 
 @pytest.mark.parametrize("lang", ARTICLE)
 def test_each_widget_still_skips_its_figures_and_readouts_off_screen(site, page, lang):
-    site.open(ARTICLE[lang])
-    parts = page.evaluate(SKIPPED_PARTS)
+    parts = [part for _ in each_widget_page(site, lang) for part in page.evaluate(SKIPPED_PARTS)]
     assert len(parts) == 17
     assert [name for name, skipped in parts if skipped == 0] == []
-    # And the article's own blocks around them are skipped too.
+    # And the article's own blocks around them are skipped too (the article is the longest page).
+    site.open(ARTICLE[lang])
     blocks = page.evaluate("""() => [...document.querySelectorAll('.md-content__inner > :not(.gl-widget, .gl-engine)')]
       .filter(b => getComputedStyle(b).contentVisibility === 'auto').length""")
-    assert blocks >= 100
+    assert blocks >= 90
 
 
 @pytest.mark.parametrize("lang", ARTICLE)

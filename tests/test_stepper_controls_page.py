@@ -95,7 +95,7 @@ def test_each_step_is_announced_and_is_the_sliders_valuetext(browser, site, page
     page.emulate_media(reduced_motion="reduce")  # one update per step: no frame of an animation in between
     site.open(ARTICLE[lang])
     widget = figure(page, "2")
-    say = widget.locator(".gl-step-say")
+    say = widget.locator(".gl-step-say:not([data-reserve])")
     assert say.get_attribute("aria-live") == "polite"
     prev, _ = buttons(widget)
     slider = widget.locator('input[name="step"]')

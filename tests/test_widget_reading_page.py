@@ -5,7 +5,7 @@ import re
 
 import pytest
 
-from tests.pages import ARTICLE, show_every_block
+from tests.pages import ARTICLE, each_widget_page, show_every_block
 
 pytestmark = pytest.mark.page
 HINT = {"zh": "方向键", "en": "arrow keys"}
@@ -39,11 +39,8 @@ def platform_fonts(page, selector: str) -> set:
     return {f["familyName"] for f in fonts if f["glyphCount"]}
 
 
-@pytest.mark.parametrize("lang", ["zh", "en"])
-def test_every_matrix_is_drawn_between_brackets_not_bars(site, page, lang):
-    site.open(ARTICLE[lang])
-    show_every_block(page)
-    found = page.evaluate("""() => [...document.querySelectorAll('[data-matrix]')].map(table => {
+# Each matrix's brackets (its box's ::before and ::after borders), its own sides and heights.
+BRACKETS = """() => [...document.querySelectorAll('[data-matrix]')].map(table => {
       const box = table.parentElement, side = (which) => getComputedStyle(box, which);
       const px = (style, edge) => parseFloat(style[`border${edge}Width`]) * (style[`border${edge}Style`] !== 'none');
       const [open, close] = [side('::before'), side('::after')];
@@ -54,7 +51,15 @@ def test_every_matrix_is_drawn_between_brackets_not_bars(site, page, lang):
         tableSides: [px(own, 'Left'), px(own, 'Right')],
         height: [box.getBoundingClientRect().height, table.getBoundingClientRect().height],
       };
-    })""")
+    })"""
+
+
+@pytest.mark.parametrize("lang", ["zh", "en"])
+def test_every_matrix_is_drawn_between_brackets_not_bars(site, page, lang):
+    found = []
+    for _ in each_widget_page(site, lang):
+        show_every_block(page)
+        found += page.evaluate(BRACKETS)
     assert len(found) >= 20
     for m in found:
         top, left, bottom, right = m["open"]
@@ -83,12 +88,13 @@ def test_captions_are_set_in_katex_fonts_italic_letters_upright_digits(site, pag
 
 @pytest.mark.parametrize("lang", ["zh", "en"])
 def test_every_matrix_is_named_by_its_caption_in_the_page_language(site, page, lang):
-    site.open(ARTICLE[lang])
-    show_every_block(page)
-    keys = page.evaluate("() => [...document.querySelectorAll('[data-matrix]')].map(m => m.dataset.matrix)")
-    captions = page.evaluate("""() => [...document.querySelectorAll('[data-matrix]')].map(m =>
-      m.closest('figure').querySelector('figcaption').innerText.replace(/\\s+/g, ' ').trim())""")
-    names = [re.sub(r"\s+", " ", n["name"]).strip() for n in accessible(page, "[data-matrix]")]
+    keys, captions, names = [], [], []
+    for _ in each_widget_page(site, lang):
+        show_every_block(page)
+        keys += page.evaluate("() => [...document.querySelectorAll('[data-matrix]')].map(m => m.dataset.matrix)")
+        captions += page.evaluate("""() => [...document.querySelectorAll('[data-matrix]')].map(m =>
+          m.closest('figure').querySelector('figcaption').innerText.replace(/\\s+/g, ' ').trim())""")
+        names += [re.sub(r"\s+", " ", n["name"]).strip() for n in accessible(page, "[data-matrix]")]
     assert len(keys) >= 20
     assert names == captions
     for name in names:
@@ -100,15 +106,16 @@ def test_every_matrix_is_named_by_its_caption_in_the_page_language(site, page, l
 
 @pytest.mark.parametrize("lang", ["zh", "en"])
 def test_every_3d_view_says_the_arrow_keys_turn_it(site, page, lang):
-    site.open(ARTICLE[lang])
-    show_every_block(page)
-    views = accessible(page, '[data-role="orbit"]')
-    assert len(views) > 10
-    for view in views:
-        assert view["role"] == "image" and view["name"], view
-        assert HINT[lang] in view["description"], view
-    hints = page.locator(".gl-hint [id$='-hint']")
-    assert hints.count() >= 10
-    for k in range(hints.count()):
-        assert hints.nth(k).is_visible() and HINT[lang] in hints.nth(k).inner_text()
+    views = hints = 0
+    for _ in each_widget_page(site, lang):
+        show_every_block(page)
+        for view in accessible(page, '[data-role="orbit"]'):
+            assert view["role"] == "image" and view["name"], view
+            assert HINT[lang] in view["description"], view
+            views += 1
+        shown = page.locator(".gl-hint [id$='-hint']")
+        for k in range(shown.count()):
+            assert shown.nth(k).is_visible() and HINT[lang] in shown.nth(k).inner_text()
+            hints += 1
+    assert views > 10 and hints >= 10
 

@@ -106,6 +106,7 @@ def context(params: dict, data: dict, spec: dict, t: dict) -> dict:
     seq = FIGURES[fig]
     n = len(seq.steps)
     captions = [f"caption-{fig}-at{j}" for j in range(n) if fig in STAGED] + [f"caption-{fig}"]
-    say_keys = ([f"fig{fig}-step{j}" for j in range(n + 1)] + captions
-                + ([f"fig{fig}-locked", "lock-none"] if seq.lock else []))
-    return {"fig": fig, "steps": n, "step": min(int(params["step"]), n), "lock": seq.lock, "say_keys": say_keys}
+    step_keys = [f"fig{fig}-step{j}" for j in range(n + 1)]
+    lock_keys = [f"fig{fig}-locked", "lock-none"] if seq.lock else []
+    return {"fig": fig, "steps": n, "step": min(int(params["step"]), n), "lock": seq.lock,
+            "say_keys": step_keys + captions + lock_keys, "step_keys": step_keys, "lock_keys": lock_keys}

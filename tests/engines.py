@@ -29,6 +29,12 @@ WAIT_S = 120
 KEY = {"Tab": "\ue004", "Control": "\ue009"}
 SELECT_ALL = "SelectAll"  # Control+A: a field's whole text selected, so the next key replaces it
 
+# Seen once from Firefox, on a 39 kB page whose MathML is whole, and not when that test ran again:
+# taken to be logged while Firefox lays out a page still being parsed, with an <msup> whose second
+# child has not arrived. The built MathML's children are checked whole, by test_build.py's test of
+# every MathML element's arity, so this one message is not counted here.
+INCOMPLETE_MATHML = re.compile(r"Invalid markup: Incorrect number of children for <m\w+/> tag\.")
+
 
 class EngineMissing(Exception):
     """An engine that is not installed: the message names the Debian package that brings it."""
@@ -148,7 +154,8 @@ class Firefox:
         for e in self.events:
             p = e["params"]
             if e["method"] == "log.entryAdded" and p.get("level") == "error":
-                found.append(f"console error: {p.get('text')}")
+                if not INCOMPLETE_MATHML.fullmatch(p.get("text") or ""):
+                    found.append(f"console error: {p.get('text')}")
             elif e["method"] == "network.beforeRequestSent":
                 url = p["request"]["url"]
                 if not (url.startswith(origin + "/") or url.startswith(("data:", "blob:"))):

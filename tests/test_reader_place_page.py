@@ -145,21 +145,21 @@ FOCUS_STOP = """i => {
 
 @pytest.mark.parametrize("lang", ARTICLE)
 def test_using_the_header_never_scrolls_the_article(site, page, lang):
-    site.open(f"{ARTICLE[lang]}#lock-extrinsic")
-    assert_at_top(page, "lock-extrinsic", f"{lang} deep link")
+    site.open(f"{ARTICLE[lang]}#appendix")
+    assert_at_top(page, "appendix", f"{lang} deep link")
     here = page.evaluate("() => scrollY")
     for _ in range(2):  # to the other scheme and back
         page.locator('.md-header [data-md-component="palette"] label:visible').first.click()
-        page.evaluate(STILL, "lock-extrinsic")
+        page.evaluate(STILL, "appendix")
         assert page.evaluate("() => scrollY") == here, f"{lang}: the palette toggle scrolled the page"
     count = page.evaluate(HEADER_STOPS)
     assert count >= 5  # the home link, the two palette inputs, the language selector and its links, the search
     for i in range(count):  # in the order Tab reaches them; the search field comes last, as it opens the search
         stop = page.evaluate(FOCUS_STOP, i)
-        page.evaluate(STILL, "lock-extrinsic")
+        page.evaluate(STILL, "appendix")
         assert page.evaluate("() => scrollY") == here, f"{lang}: focusing {stop} scrolled the page"
     page.keyboard.press("Escape")
     other = page.locator(f'.md-header a.md-select__link:not([hreflang="{lang}"])').first
     page.locator(".md-header .md-select").hover()
     other.hover()  # the switcher names the section being read once pointed at
-    assert other.get_attribute("href").endswith("#lock-extrinsic")
+    assert other.get_attribute("href").endswith("#appendix")

@@ -7,8 +7,9 @@ from pathlib import Path
 HTML_BYTES, ELEMENTS = 400_000, 8_000
 # The article is the note's one page, and KaTeX writes each of its formulas twice (HTML and
 # MathML): until its math is written once it has a ceiling of its own, a little above its size
-# after the split (801 kB, 17,621 elements in Chinese), so that it cannot grow unseen.
-ARTICLE_HTML_BYTES, ARTICLE_ELEMENTS = 830_000, 18_000
+# once the companion pages took section 0.4 (827 kB and 17,659 elements in Chinese, with the
+# unseen copies that hold its steppers' lines at their tallest), so that it cannot grow unseen.
+ARTICLE_HTML_BYTES, ARTICLE_ELEMENTS = 850_000, 18_000
 
 
 def budget(name: str) -> tuple[int, int]:

@@ -14,6 +14,7 @@ from tests.site_map import PAGES as SITE
 pytestmark = pytest.mark.page
 AXE = (ROOT / "node_modules" / "axe-core" / "axe.min.js").read_text(encoding="utf-8")
 PAGES = [paths[lang] for paths in SITE.values() for lang in ("zh", "en")]
+PAGE_OF_ONE_WIDGET = SITE["interpolation"]
 
 
 @pytest.mark.parametrize("scheme", ["light", "dark"])
@@ -108,3 +109,13 @@ def test_a_focused_figure_shows_its_whole_focus_ring(site, page):
     edges = page.evaluate(RING_ON_EDGES, [base64.b64encode(png).decode(), rgb, 12])
     # Each side's strip holds the ring along most of its length (its corners are rounded).
     assert all(share > 0.8 / 12 for share in edges), edges
+
+
+@pytest.mark.parametrize("lang", ["zh", "en"])
+def test_the_engine_dot_says_what_it_is_to_a_pointer_resting_on_it(site, page, lang):
+    page = site.open(PAGE_OF_ONE_WIDGET[lang])
+    dot = page.locator('[data-role="engine"]')
+    said = messages("frame-explorer", lang)["status-ready"]
+    assert dot.get_attribute("data-state") == "ready" and dot.get_attribute("title") == said
+    box = dot.bounding_box()
+    assert box["width"] < 20 and box["height"] < 20  # folded to the dot

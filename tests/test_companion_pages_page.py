@@ -55,6 +55,15 @@ def test_an_old_link_to_a_moved_widget_lands_on_its_page_with_its_state_and_back
     assert page.evaluate("() => history.length") == 2  # the old address was replaced, not stacked
 
 
+def test_an_old_widget_link_without_a_fragment_is_forwarded_by_its_query(site, page):
+    follow(page, f"{site.url}{ARTICLE['en']}?interpolation-1.t=0.25", f"{site.url}{PAGES['interpolation']['en']}?interpolation-1.t=0.25")
+    page.wait_for_function("() => document.querySelector('#interpolation-1 input[type=\"number\"][name=\"t\"]').value === '0.25'")
+    # And a query that names only the article's own widgets stays.
+    page.goto(f"{site.url}{ARTICLE['en']}?frame-explorer-1.a1=10")
+    wait_state(page, "ready")
+    assert page.url == f"{site.url}{ARTICLE['en']}?frame-explorer-1.a1=10"
+
+
 @pytest.mark.parametrize("lang", ["zh", "en"])
 def test_the_pages_follow_each_other_in_the_navigation_and_the_footer(site, page, lang):
     paths = [PAGES[name][lang] for name in ORDER]

@@ -150,6 +150,8 @@
       const why = state === "error" ? ` ${this.msg[reason] || ""}${detail ? ` (${detail})` : ""}` : "";
       this.box.dataset.state = state === "idle" ? "static" : state;
       this.status.textContent = `${this.msg[state === "idle" ? "status-save-data" : `status-${state}`]}${why}`;
+      // Folded to a dot once live: a pointer resting on it is told what it is.
+      this.box.title = state === "ready" ? this.status.textContent : "";
       this.retry.hidden = state !== "error" || reason === "error-nowasm";
     }
 

@@ -451,9 +451,10 @@ def report_pages(rows, args):
                   f" {elements:7,} ({most_elements:,}){mark(elements, most_elements):5}"
                   f" {longest:8.1f} ({LONGEST_TASK_MS}){mark(longest, LONGEST_TASK_MS):5}"
                   f" {blocking:7.1f} ({BLOCKING_MS}){mark(blocking, BLOCKING_MS):5}")
-    for (key, path), who in list(rows):
-        if key == "next" and who == "followed":
-            followed, cold = statistics.median(rows[((key, path), who)]), statistics.median(rows[((key, path), "cold")])
+    for figure, who in list(rows):
+        if isinstance(figure, tuple) and figure[0] == "next" and who == "followed":
+            path = figure[1]
+            followed, cold = statistics.median(rows[(figure, who)]), statistics.median(rows[(figure, "cold")])
             print(f"\nnext page {path}, reached by the article's next link: first widget ready in {followed:.0f} ms "
                   f"(median; opened cold in a new context: {cold:.0f} ms; ratio {followed / cold:.2f})")
 

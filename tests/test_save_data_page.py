@@ -36,6 +36,10 @@ def test_under_save_data_python_starts_at_the_first_touch_and_keeps_the_value_se
     page.add_init_script(CONNECTION % "true")
     page.goto(site.url + ARTICLE[lang], wait_until="networkidle")
     widget = page.locator('[data-widget="frame-explorer"]').first
+    # The async runtime may attach after the network is idle on a loaded machine: wait for its word.
+    page.wait_for_function("() => document.querySelector('[data-role=\"engine\"]').dataset.state === 'static' &&"
+                           " JSON.parse(document.querySelector('[data-role=\"engine\"]').dataset.messages)['status-save-data'] ==="
+                           " document.querySelector('[data-role=\"engine\"] [data-role=\"status\"]').textContent")
     status, msg = engine_said(page)
     assert python_requests(requested) == []
     states = page.evaluate("() => [...document.querySelectorAll('[data-widget]')].map(w => w.dataset.state)")

@@ -19,3 +19,6 @@ WIDGET_PAGES = ["article", "recovery", "interpolation"]
 def page_of(widget: str, lang: str) -> str:
     """The address of the page that holds `widget`, in `lang`."""
     return PAGES[HOME.get(widget, "article")][lang]
+
+# Every page's address, each language in turn (zh first), in reading order.
+ADDRESSES = [PAGES[name][lang] for lang in ("zh", "en") for name in ORDER]

@@ -9,11 +9,11 @@ from playwright.sync_api import expect
 
 from tests.conftest import ROOT
 from tests.pages import ARTICLE, messages, settle, show_every_block
-from tests.site_map import PAGES as SITE
+from tests.site_map import ADDRESSES, PAGES as SITE
 
 pytestmark = pytest.mark.page
 AXE = (ROOT / "node_modules" / "axe-core" / "axe.min.js").read_text(encoding="utf-8")
-PAGES = [paths[lang] for paths in SITE.values() for lang in ("zh", "en")]
+PAGES = ADDRESSES
 PAGE_OF_ONE_WIDGET = SITE["interpolation"]
 
 

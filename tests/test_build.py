@@ -10,7 +10,7 @@ from tests.conftest import ROOT, unzstd
 from tests import site_map
 
 # Every page of the site, in both languages, as a built file.
-PAGES = [f"{site_map.PAGES[p][lang].lstrip('/')}index.html" for lang in ("zh", "en") for p in site_map.ORDER]
+PAGES = [f"{address.lstrip('/')}index.html" for address in site_map.ADDRESSES]
 LOADED = re.compile(r'<(?:script|link|img|source|iframe)\b[^>]*\b(?:src|href)="([^"]+)"')
 
 

@@ -7,10 +7,10 @@ import pytest
 
 from tests.conftest import wait_state
 from tests.pages import ARTICLE, rendered_text
-from tests.site_map import PAGES as SITE
+from tests.site_map import ADDRESSES, PAGES as SITE
 
 pytestmark = pytest.mark.page
-PAGES = [paths[lang] for paths in SITE.values() for lang in ("zh", "en")]
+PAGES = ADDRESSES
 
 
 @pytest.fixture(scope="module")

@@ -45,8 +45,10 @@ $(SITE): pyproject.toml .venv/bin/python
 	$(PY) -m pip install --quiet --group site
 	touch $@
 
+# mathutils 3.3.0 is built from source; its C code tests __LITTLE_ENDIAN__, which GCC does not
+# define, and without it on x86 every order string ('XYZ' too) is refused. No cached wheel either.
 $(TEST): pyproject.toml .venv/bin/python
-	$(PY) -m pip install --quiet --group test
+	CFLAGS=-D__LITTLE_ENDIAN__ $(PY) -m pip install --quiet --no-cache-dir --group test
 	touch $@
 
 $(NODE): package.json package-lock.json

@@ -39,6 +39,7 @@ nav:
       - recovery.md
       - interpolation.md
       - no-escape.md
+      - conventions.md
 
 plugins:
   - search:

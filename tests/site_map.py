@@ -7,13 +7,16 @@ PAGES = {
     "recovery": {"zh": "/recovery/", "en": "/en/recovery/"},
     "interpolation": {"zh": "/interpolation/", "en": "/en/interpolation/"},
     "no-escape": {"zh": "/no-escape/", "en": "/en/no-escape/"},
+    "conventions": {"zh": "/conventions/", "en": "/en/conventions/"},
 }
 # Reading order: the navigation's, and the previous / next links'.
-ORDER = ["index", "article", "recovery", "interpolation", "no-escape"]
+ORDER = ["index", "article", "recovery", "interpolation", "no-escape", "conventions"]
 # The companion pages took section 0.4 of the article, with these widgets.
 COMPANIONS = ["recovery", "interpolation", "no-escape"]
-HOME = {"euler-recovery": "recovery", "interpolation": "interpolation"}
-WIDGET_PAGES = ["article", "recovery", "interpolation"]
+# The pages written beyond the note from the start, not moved from the article.
+BEYOND = ["conventions"]
+HOME = {"euler-recovery": "recovery", "interpolation": "interpolation", "conventions": "conventions"}
+WIDGET_PAGES = ["article", "recovery", "interpolation", "conventions"]
 
 
 def page_of(widget: str, lang: str) -> str:

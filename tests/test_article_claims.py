@@ -16,8 +16,9 @@ from widgets.interpolation import PRESETS
 
 ROOT = Path(__file__).resolve().parent.parent
 # The article and its companion pages, one text per language.
-ARTICLE = {lang: "\n".join((ROOT / "docs" / f"{page}.{lang}.md").read_text(encoding="utf-8") for page in ORDER)
-           for lang in ("zh", "en")}
+PAGE = {lang: {page: (ROOT / "docs" / f"{page}.{lang}.md").read_text(encoding="utf-8") for page in ORDER}
+        for lang in ("zh", "en")}
+ARTICLE = {lang: "\n".join(PAGE[lang].values()) for lang in ("zh", "en")}
 
 
 def hamilton(p, q):
@@ -83,7 +84,7 @@ def turned(path) -> float:
 
 @pytest.mark.parametrize("lang", ["zh", "en"])
 def test_the_presets_are_described_with_their_own_values(lang):
-    text = ARTICLE[lang][ARTICLE[lang].index("2\\Omega"):]
+    text = PAGE[lang]["interpolation"][PAGE[lang]["interpolation"].index("2\\Omega"):]
     pairs = re.findall(r"\$\((-?\d+)°, (-?\d+)°, (-?\d+)°\)\$[^$]*?\$\((-?\d+)°, (-?\d+)°, (-?\d+)°\)\$", text)
     described = {(tuple(map(float, p[:3])), tuple(map(float, p[3:]))) for p in pairs}
     assert described == set(PRESETS.values())

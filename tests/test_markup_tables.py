@@ -9,7 +9,7 @@ from tests.conftest import ROOT
 def test_every_widget_template_has_its_markup_module_found_by_name():
     found = markup._load()
     templates = {p.stem for p in (ROOT / "hooks" / "markup" / "templates").glob("*.html")}
-    assert set(found) == templates == {"commutativity", "composition-stepper", "conjugation", "euler-recovery",
+    assert set(found) == templates == {"commutativity", "composition-stepper", "conjugation", "conventions", "euler-recovery",
                                        "extrinsic-lock", "figure-stepper", "fourth-gimbal", "frame-explorer",
                                        "gimbal-lock-lab", "interpolation"}
     for name, module in found.items():

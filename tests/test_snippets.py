@@ -10,6 +10,7 @@ from hypothesis import example, given, settings, strategies as st
 from scipy.spatial.transform import Rotation, Slerp
 
 from widgets import api, quaternion, recovery, snippets
+from widgets.conventions import LIBRARIES
 from widgets.gimbals import SNAP_DEG
 from widgets.rotations import SEQUENCES
 
@@ -213,8 +214,10 @@ ORACLES = {
 
 def test_every_widget_that_shows_matrices_has_a_snippet():
     with_matrices = {name for name in api.WIDGETS if api.call(name, {}).get("matrices")}
-    assert with_matrices == set(ORACLES) | {"frame-explorer"}
-    assert all("code" in api.call(name, {}) for name in with_matrices)
+    # conventions has a program per library instead, run by tests/test_library_programs.py.
+    assert with_matrices == set(ORACLES) | {"frame-explorer", "conventions"}
+    assert all("code" in api.call(name, {}) for name in with_matrices - {"conventions"})
+    assert "code" not in api.call("conventions", {}) and set(api.call("conventions", {})["snippets"]) == set(LIBRARIES)
 
 
 @pytest.mark.parametrize("name", sorted(ORACLES))

@@ -201,6 +201,7 @@
       this.attrs = group("data-attrs");
       this.says = group("data-say");
       this.codes = group("data-code");
+      this.snippets = group("data-snippet"); // a widget with one program per library (conventions)
       this.valuetexts = group("data-valuetext"); // a slider whose valuetext is one of the says
       this.cells = new Map(
         [...this.root.querySelectorAll("[data-matrix]")].map((m) => [m.dataset.matrix, [...m.querySelectorAll("[data-cell]")]]),
@@ -504,6 +505,9 @@
       }
       for (const [key, byLang] of Object.entries(data.code || {})) {
         for (const el of this.codes.get(key) || []) el.textContent = byLang[this.lang];
+      }
+      for (const [key, byLang] of Object.entries(data.snippets || {})) {
+        for (const el of this.snippets.get(key) || []) el.textContent = byLang[this.lang];
       }
       for (const [attr, value] of Object.entries(data.root || {})) this.root.setAttribute(attr, value);
       this.fillFields(data.inputs || {});

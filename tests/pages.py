@@ -25,6 +25,7 @@ READ = """root => {
     say: group('data-say', el => el.textContent),
     svg: group('data-svg', attributes),
     attrs: group('data-attrs', attributes),
+    snippets: group('data-snippet', el => el.textContent),
     inputs: Object.fromEntries([...root.querySelectorAll('input[type="number"]')].map(el => [el.name, el.value])),
     ranges: Object.fromEntries([...root.querySelectorAll('input[type="range"]')].map(el => [el.name, el.value])),
   };
@@ -118,6 +119,9 @@ def assert_shows(state: dict, name: str, params: dict, lang: str, label: str = "
         assert shown == [data["text"][key]] * len(shown), (label, key)
     for key, shown in state["say"].items():
         assert shown == [t[data["say"][key]]] * len(shown), (label, key)
+    assert set(state["snippets"]) == set(data.get("snippets", {})), label
+    for key, shown in state["snippets"].items():
+        assert shown == [data["snippets"][key][lang]], (label, key)
     for kind in ("svg", "attrs"):
         for key, elements in state[kind].items():
             for attrs in elements:

@@ -57,6 +57,7 @@ CASES = [
     ("extrinsic-lock-1", "a1", "50", {"E": rotation("zyx", [50, 90, 30]), "collapsed": chain("xy", [80, 90])}),
     ("euler-recovery-1", "qw", "1", {"R": q_matrix(1, .5, .5, .5)}),
     ("interpolation-1", "t", "0.25", {"euler": lerp(S, E, .25), "slerp": slerp(S, E, .25)}),
+    ("conventions-1", "a1", "45", {"R": rotation("ZYX", [45, 20, 10])}),
     ("conjugation-1", "beta", "60", {
         "rodrigues": chain("xyx", [30, 60, -30]), "conjugate": chain("xyx", [30, 60, -30]),
         "RypRx": chain("xyx", [30, 60, -30]) @ rotation("X", [30]), "RxRy": chain("xy", [30, 60])}),
@@ -66,8 +67,8 @@ STEPPERS = [("figure-stepper-2", rotation("X", [40])), ("figure-stepper-3", rota
             ("figure-stepper-4", np.eye(3)), ("figure-stepper-5", rotation("X", [30])),
             ("figure-stepper-6", np.eye(3)), ("figure-stepper-7", rotation("Z", [30])),
             ("figure-stepper-8", rotation("X", [30]))]
-# The widgets of each page that has some (17 in all).
-WIDGET_COUNT = {"article": 15, "recovery": 1, "interpolation": 1}
+# The widgets of each page that has some (18 in all).
+WIDGET_COUNT = {"article": 15, "recovery": 1, "interpolation": 1, "conventions": 1}
 
 
 def on(where: str, lang: str, cases: list) -> list:

@@ -44,8 +44,12 @@ CPP_ROWS = '  for (int i = 0; i < 3; ++i) std::printf("%.12f %.12f %.12f\\n", {}
 
 
 def number(value: float) -> str:
-    """A number exactly as Python holds it (no rounding, no '-0.0')."""
-    return repr(float(value) + 0.0)
+    """A number to 10 decimals, trailing zeros dropped (30.0, -125.5, 1.0329959461), never '-0.0'.
+    10⁻¹⁰° moves no entry of R by 10⁻¹¹; and a re-expressed angle, which CPython and Pyodide may
+    compute one bit apart, prints the same in both."""
+    text = f"{float(value):.10f}".rstrip("0")
+    text = text + "0" if text.endswith(".") else text
+    return "0.0" if float(text) == 0.0 else text
 
 
 def _scipy(row, c):

@@ -9,7 +9,7 @@ from mkdocs.exceptions import PluginError
 
 from hooks import moved_anchors
 from tests.conftest import ROOT
-from tests.site_map import COMPANIONS, PAGES
+from tests.site_map import BEYOND, COMPANIONS, PAGES
 
 # The ids in the article's content as it was built before the split (commit 02641c2), each language.
 BEFORE = json.loads((ROOT / "tests" / "article_ids_before_pages.json").read_text(encoding="utf-8"))
@@ -52,6 +52,8 @@ def test_only_the_article_forwards_and_each_companion_page_says_where_it_came_fr
         assert bool(FORWARD.search(html)) == (name == "article"), name
     for name in COMPANIONS:
         assert "moved_from: article.md" in (ROOT / "docs" / f"{name}.{lang}.md").read_text(encoding="utf-8")
+    for name in BEYOND:  # written for the site: nothing of the article's to forward there
+        assert "moved_from" not in (ROOT / "docs" / f"{name}.{lang}.md").read_text(encoding="utf-8")
 
 
 class Page:

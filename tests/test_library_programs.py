@@ -6,7 +6,9 @@ in single precision: 1e-6). Also the libraries' behaviour the page states: their
 Eigen's round trip, transforms3d's refusal of nested lists under numpy 2."""
 import contextlib
 import io
+import json
 import math
+import re
 import shutil
 import subprocess
 import warnings
@@ -216,3 +218,20 @@ def test_transforms3d_refuses_nested_lists_under_numpy_2():
     from transforms3d.euler import euler2mat, mat2euler
     with pytest.raises(ValueError, match="Unable to avoid copy"):
         mat2euler(euler2mat(0.1, 0.2, 0.3).tolist())
+
+
+def test_the_versions_the_page_names_are_the_ones_tested_here():
+    from importlib.metadata import version
+    glm = Path("/usr/include/glm/detail/setup.hpp").read_text()
+    eigen = Path("/usr/include/eigen3/Eigen/src/Core/util/Macros.h").read_text()
+    installed = {
+        "SciPy": version("scipy"), "transforms3d": version("transforms3d"), "mathutils": version("mathutils"),
+        "three.js": json.loads((ROOT / "node_modules" / "three" / "package.json").read_text())["version"],
+        "Eigen": ".".join(re.search(rf"#define EIGEN_{p}_VERSION (\d+)", eigen)[1] for p in ("WORLD", "MAJOR", "MINOR")),
+        "GLM": ".".join(re.search(rf"#define GLM_VERSION_{p}\s+(\d+)", glm)[1] for p in ("MAJOR", "MINOR", "PATCH", "REVISION")),
+        "tf2": subprocess.run(["dpkg-query", "-W", "-f=${Version}", "libtf2-dev"], capture_output=True, text=True,
+                              check=True).stdout.split("-")[0],
+    }
+    for lang in ("zh", "en"):
+        page = (ROOT / "docs" / f"conventions.{lang}.md").read_text(encoding="utf-8")
+        assert [f"{name} {v}" for name, v in installed.items() if f"{name} {v}" not in page] == [], lang

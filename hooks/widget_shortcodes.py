@@ -24,7 +24,11 @@ WIDGET_ID = re.compile(r"[a-z][a-z0-9-]*")
 CHARSET = '<meta charset="utf-8">'
 # Where the Worker cannot be made (file://, say), the runtime tries again and reports why. Under
 # Save-Data no worker starts here: the runtime starts one when the reader touches a widget.
-EARLY_WORKER = ('try{if(navigator.connection&&navigator.connection.saveData)throw 0;'
+# It also marks <html> at once (gl-script; gl-starting unless the reader saves data), so that the
+# page's status, until the async runtime speaks, says what a reader with JavaScript is getting
+# (partials/engine.html, widgets.css) and never asks them to enable it.
+EARLY_WORKER = ('const html=document.documentElement;html.classList.add("gl-script");'
+                'try{if(navigator.connection&&navigator.connection.saveData)throw 0;html.classList.add("gl-starting");'
                 'const worker=new Worker("WORKER_URL"),said=[];'
                 'worker.onmessage=worker.onerror=(e)=>{e.preventDefault();said.push(e)};'
                 'window.gimbalWorker={worker,said}}catch{}')

@@ -182,3 +182,15 @@ def test_no_row_shows_a_number_that_is_not_one_even_at_every_lock():
             data = api.call("conventions", {"order": order, "frame": frame, "a1": 180.0, "a2": middle, "a3": -180.0})
             shown = [v for k, v in data["text"].items() if "-angle-" in k] + data["matrices"]["R"]
             assert all(re.fullmatch(r"-?\d+\.\d+°?", v) and not v.startswith("-0.00") for v in shown), (order, frame)
+
+
+@pytest.mark.parametrize("order", SEQUENCES)
+@pytest.mark.parametrize("frame", ["intrinsic", "extrinsic"])
+def test_each_row_names_its_numbers_as_its_librarys_call_does(order, frame):
+    params = {"order": order, "frame": frame, "a1": 31.0, "a2": 17.0, "a3": -43.0}
+    fixed = {"scipy": ["a1", "a2", "a3"], "transforms3d": ["ai", "aj", "ak"], "threejs": ["x", "y", "z"],
+             "blender": ["x", "y", "z"], "unity": ["x", "y", "z"], "ros": ["roll", "pitch", "yaw"]}
+    for key in LIBRARIES:
+        row = shown_row(params, key)
+        # Eigen's factors, GLM's t1 t2 t3 and MATLAB's eul: each the angle about its sequence's letter.
+        assert row["names"] == fixed.get(key, list(site_terms(key, row).lower())), key

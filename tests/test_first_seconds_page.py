@@ -1,0 +1,56 @@
+"""The first seconds, before the async runtime has arrived: the page's status says what this reader
+is getting (Python starting; waiting for a touch when saving data; a static preview only without
+JavaScript), in the page's language, and the runtime's own sentence takes over once it runs."""
+import pytest
+
+from tests.conftest import wait_state
+from tests.pages import ARTICLE, engine, messages
+
+pytestmark = pytest.mark.page
+CONNECTION = "Object.defineProperty(Navigator.prototype, 'connection', { get: () => ({ saveData: true }) });"
+
+
+def held_runtime(page):
+    """Hold runtime.js at the server's door; returns the list its route lands in."""
+    held = []
+    page.route("**/assets/widgets/runtime.js", lambda route: held.append(route))
+    return held
+
+
+def shown_status(page) -> str:
+    return engine(page).locator('[data-role="status"]').inner_text()
+
+
+@pytest.mark.parametrize("lang", ARTICLE)
+def test_a_reader_with_javascript_is_told_python_is_starting_before_the_runtime_arrives(site, page, lang):
+    t = messages("frame-explorer", lang)
+    held = held_runtime(page)
+    page.goto(site.url + ARTICLE[lang], wait_until="domcontentloaded")
+    page.wait_for_function("() => document.documentElement.classList.contains('gl-starting')")
+    assert shown_status(page) == t["status-loading"]
+    assert held, "the runtime was requested"
+    held[0].continue_()
+    wait_state(page, "ready")
+    assert shown_status(page) == t["status-ready"]
+
+
+@pytest.mark.parametrize("lang", ARTICLE)
+def test_a_reader_saving_data_is_told_python_waits_for_a_touch_before_the_runtime_arrives(site, page, lang):
+    t = messages("frame-explorer", lang)
+    page.add_init_script(CONNECTION)
+    held = held_runtime(page)
+    page.goto(site.url + ARTICLE[lang], wait_until="domcontentloaded")
+    page.wait_for_function("() => document.documentElement.classList.contains('gl-script')")
+    assert shown_status(page) == t["status-save-data"]
+    held[0].continue_()
+    page.wait_for_function("() => !document.querySelector('[data-role=\"engine\"] .gl-say-static')")  # the runtime wrote
+    assert shown_status(page) == t["status-save-data"]
+
+
+@pytest.mark.parametrize("lang", ARTICLE)
+def test_without_javascript_only_the_static_preview_is_said(browser, server, lang):
+    context = browser.new_context(java_script_enabled=False)
+    page = context.new_page()
+    page.goto(server + ARTICLE[lang])
+    assert shown_status(page) == messages("frame-explorer", lang)["status-static"]
+    context.close()

@@ -37,6 +37,7 @@ STRINGS = {
         "sequence-tait-bryan": "泰特–布莱恩角",
         "sequence-proper": "经典欧拉角",
         "status-linked": "Python 启动后会载入链接里的设置；在此之前显示的是默认值。",
+        "status-pending": "Python 还在启动：下面的数字仍是之前的，Python 一就绪就会按你的设置更新。",
         "link-unknown-param": "链接里的参数 {param} 不属于这个组件，已忽略。",
         "link-unknown-value": "链接里的 {param}（“{value}”）不是可选的值，{param} 保持默认值。",
         "link-out-of-range": "链接里的 {param}（{value}）超出了允许的范围，{param} 保持默认值。",
@@ -87,6 +88,7 @@ STRINGS = {
         "sequence-tait-bryan": "Tait–Bryan",
         "sequence-proper": "Proper Euler",
         "status-linked": "The settings from the link are loaded once Python has started; until then the defaults are shown.",
+        "status-pending": "Python is still starting: the numbers below are the earlier ones, and follow your setting as soon as it is live.",
         "link-unknown-param": "The link's parameter {param} does not belong to this widget and was ignored.",
         "link-unknown-value": "The link's {param} (“{value}”) is not one of its choices; {param} keeps its default.",
         "link-out-of-range": "The link's {param} ({value}) is out of range; {param} keeps its default.",
@@ -108,7 +110,7 @@ STRINGS = {
 ENGINE_KEYS = ("status-loading", "status-save-data", "status-ready", "status-error", "error-timeout",
                "error-crash", "error-nowasm", "error-load")
 RUNTIME_KEYS = (
-    "error-refused", "input-empty", "input-bad", "input-range", "degrees-valuetext", "status-linked",
+    "error-refused", "input-empty", "input-bad", "input-range", "degrees-valuetext", "status-linked", "status-pending",
     "link-unknown-param", "link-unknown-value", "link-out-of-range", "link-not-a-number",
     "link-not-a-whole-number", "link-copied", "link-failed", "link-too-many-pairs", "link-manual",
     "refused-not-a-number",

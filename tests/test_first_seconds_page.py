@@ -4,9 +4,10 @@ JavaScript), in the page's language, and the runtime's own sentence takes over o
 import pytest
 
 from tests.conftest import wait_state
-from tests.pages import ARTICLE, engine, messages
+from tests.pages import ARTICLE, engine, expected_matrices, matrices, messages
 
 pytestmark = pytest.mark.page
+START = {"order": "xyz", "frame": "intrinsic", "a1": 30.0, "a2": 90.0, "a3": 20.0}
 CONNECTION = "Object.defineProperty(Navigator.prototype, 'connection', { get: () => ({ saveData: true }) });"
 
 
@@ -54,3 +55,28 @@ def test_without_javascript_only_the_static_preview_is_said(browser, server, lan
     page.goto(server + ARTICLE[lang])
     assert shown_status(page) == messages("frame-explorer", lang)["status-static"]
     context.close()
+
+
+@pytest.mark.parametrize("lang", ARTICLE)
+def test_a_control_moved_while_python_starts_is_visibly_pending_then_followed(site, page, lang):
+    t = messages("frame-explorer", lang)
+    held, released = [], []
+    # Python's own files wait at the door (the worker's requests are the page's), the runtime does not.
+    page.context.route("**/assets/pyodide/**", lambda route: route.continue_() if released else held.append(route))
+    page.goto(site.url + ARTICLE[lang], wait_until="domcontentloaded")
+    widget = page.locator('[data-widget="frame-explorer"]').first
+    page.wait_for_function("() => document.querySelector('[data-widget=\"frame-explorer\"]').dataset.state === 'loading'")
+    before = matrices(widget)
+    widget.locator('input[type="number"][name="a1"]').fill("35")
+    page.wait_for_function("() => document.querySelector('[data-widget=\"frame-explorer\"]').hasAttribute('data-pending')")
+    message = widget.locator('[data-role="message"]')
+    assert message.is_visible() and message.text_content() == t["status-pending"]
+    assert matrices(widget) == before  # nothing pretends to be live
+    assert float(widget.locator("svg.gl-figure").first.evaluate("e => getComputedStyle(e).opacity")) < 1
+    released.append(True)
+    for route in held:
+        route.continue_()
+    wait_state(page, "ready")
+    page.wait_for_function("() => !document.querySelector('[data-widget=\"frame-explorer\"]').hasAttribute('data-pending')")
+    assert matrices(widget) == expected_matrices({**START, "a1": 35.0})
+    assert message.is_hidden()

@@ -465,6 +465,7 @@
     // Latest wins: while one call runs, newer inputs overwrite the one waiting.
     request() {
       this.wanted = this.params();
+      if (this.engine.state !== "ready") this.pending(true); // the numbers shown are not yet this setting's
       // A worker that died mid-session is restarted by the next input; the state waits for it.
       if (this.engine.state === "error" && this.engine.reason === "error-crash") this.engine.start();
       if (!this.busy && this.engine.state === "ready") this.flush();
@@ -487,7 +488,18 @@
       } finally {
         this.busy = false;
         if (!this.typing()) this.root.removeAttribute("aria-busy");
+        if (this.engine.state === "ready") this.pending(false);
       }
+    }
+
+    // A control moved before Python is live: the outputs are dimmed and the widget says they will
+    // follow (widgets.css), until the first live state shows this setting or the engine fails.
+    pending(on) {
+      if (on === this.root.hasAttribute("data-pending")) return;
+      this.root.toggleAttribute("data-pending", on);
+      const said = this.message.textContent === this.msg["status-pending"];
+      if (on && this.message.hidden) this.showMessage(this.msg["status-pending"]);
+      else if (!on && said) this.showMessage("");
     }
 
     apply(data) {
@@ -594,6 +606,7 @@
         });
       } else {
         this.root.dataset.state = state === "idle" ? "static" : state;
+        if (state === "error") this.pending(false); // the page's status says why; the numbers stay
       }
     }
   }

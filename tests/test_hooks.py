@@ -359,9 +359,12 @@ def test_the_worker_starts_early_only_on_pages_with_a_widget():
     html = '<head><meta charset="utf-8"><title>t</title></head><body><div data-widget="x"></div></body>'
     out = widget_shortcodes.on_post_page(html, SimpleNamespace(url="en/article/"), None)
     head = out.split("<title>")[0]
-    # No worker when the browser asks to save data: the runtime starts one at the first touch.
-    assert head.startswith('<head><meta charset="utf-8"><script>try{if(navigator.connection&&'
-                           'navigator.connection.saveData)throw 0;const worker=new Worker(')
+    # <html> marked first (the status's sentence before the runtime speaks); then no worker, and no
+    # "starting", when the browser asks to save data: the runtime starts one at the first touch.
+    assert head.startswith('<head><meta charset="utf-8"><script>const html=document.documentElement;'
+                           'html.classList.add("gl-script");try{if(navigator.connection&&'
+                           'navigator.connection.saveData)throw 0;html.classList.add("gl-starting");'
+                           'const worker=new Worker(')
     assert 'new Worker("../../assets/widgets/worker.js")' in head
     # state.js deferred, so that it has run when the async runtime attaches the widgets.
     assert head.endswith('<script src="../../assets/widgets/state.js" defer></script>'

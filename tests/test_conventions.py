@@ -124,9 +124,16 @@ def test_each_row_read_as_its_library_documents_it_is_the_orientation_set(key, p
 @given(params=SETTINGS)
 @example(params={"order": "yxz", "frame": "intrinsic", "a1": 40.0, "a2": 90.0, "a3": -25.0})
 @example(params={"order": "xyz", "frame": "extrinsic", "a1": 10.0, "a2": -90.0, "a3": 5.0})
+@example(params={"order": "zxz", "frame": "intrinsic", **dict(zip(("a1", "a2", "a3"), (
+    Rotation.from_euler("XYZ", [20.0, 90.0, 0.0], degrees=True).as_euler("ZXZ", degrees=True))))})  # three.js's lock
+@example(params={"order": "yzy", "frame": "extrinsic", **dict(zip(("a1", "a2", "a3"), (
+    Rotation.from_euler("xyz", [20.0, 90.0, 0.0], degrees=True).as_euler("yzy", degrees=True))))})  # Blender's and setRPY's
 def test_a_row_is_flagged_at_the_lock_exactly_when_scipy_warns_of_one_in_its_convention(key, params):
     row = shown_row(params, key)
     assert row["lock"] == scipy_says_locked(site_terms(key, row), oracle(params))
+    data = api.call("conventions", params)
+    assert data["attrs"][f"{key}-row"]["data-lock"] in ("true", "false")
+    assert data["say"][f"{key}-lock"] == ("row-lock" if row["lock"] else "row-no-lock")
 
 
 @pytest.mark.parametrize("order", SEQUENCES)
@@ -156,6 +163,14 @@ def test_the_opening_setting_is_written_as_the_page_says():
     assert sorted(rows["unity"]["angles"]) != [10.0, 20.0, 30.0]
     assert (rows["threejs"]["convention"], rows["blender"]["convention"], rows["transforms3d"]["convention"]) == ("ZYX", "XYZ", "rzyx")
     assert rows["eigen"]["convention"] == "eulerAngles(2, 1, 0)"
+    # The two fixed conventions go by their call's name.
+    assert (rows["ros"]["convention"], rows["unity"]["convention"]) == ("setRPY", "Quaternion.Euler")
+
+
+@pytest.mark.parametrize("frame, names", [("intrinsic", ["z", "y\u2032", "x\u2033"]), ("extrinsic", ["z", "y", "x"])])
+def test_the_angle_labels_name_the_moved_axes_of_an_intrinsic_sequence(frame, names):
+    text = api.call("conventions", {"order": "zyx", "frame": frame})["text"]
+    assert [text[f"a{n}-axis"] for n in (1, 2, 3)] == names
 
 
 def test_unity_turning_by_90_about_y_carries_forward_to_right():

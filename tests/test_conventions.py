@@ -138,9 +138,10 @@ def test_a_row_is_flagged_at_the_lock_exactly_when_scipy_warns_of_one_in_its_con
 
 @pytest.mark.parametrize("order", SEQUENCES)
 @pytest.mark.parametrize("frame", ["intrinsic", "extrinsic"])
-def test_a_row_says_it_re_expresses_exactly_when_its_numbers_are_not_the_readers(order, frame):
-    params = {"order": order, "frame": frame, "a1": 31.0, "a2": 17.0, "a3": -43.0}
-    given_ = sorted([31.0, 17.0, -43.0])
+@pytest.mark.parametrize("middle", [17.0, 120.0])  # 120°: outside the range a recovery would give back
+def test_a_row_says_it_re_expresses_exactly_when_its_numbers_are_not_the_readers(order, frame, middle):
+    params = {"order": order, "frame": frame, "a1": 31.0, "a2": middle, "a3": -43.0}
+    given_ = sorted([31.0, middle, -43.0])
     for key in LIBRARIES:
         row = shown_row(params, key)
         same = sorted(row["angles"]) == given_
@@ -209,3 +210,9 @@ def test_each_row_names_its_numbers_as_its_librarys_call_does(order, frame):
         row = shown_row(params, key)
         # Eigen's factors, GLM's t1 t2 t3 and MATLAB's eul: each the angle about its sequence's letter.
         assert row["names"] == fixed.get(key, list(site_terms(key, row).lower())), key
+
+
+def test_a_programs_numbers_are_written_short_and_exactly():
+    from widgets.library_snippets import number
+    assert [number(v) for v in (30.0, -125.5, 1.0, -0.0, -1e-11, 1.03299594612345)] == [
+        "30.0", "-125.5", "1.0", "0.0", "0.0", "1.0329959461"]

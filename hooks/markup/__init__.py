@@ -13,6 +13,8 @@ from pathlib import Path
 from jinja2 import Environment, FileSystemLoader, StrictUndefined
 from markupsafe import Markup, escape
 
+from widgets.rotations import FRAMES, PROPER_EULER, TAIT_BRYAN
+
 from ..strings import ENGINE_KEYS, RUNTIME_KEYS, STRINGS
 
 TEMPLATES = Path(__file__).parent / "templates"
@@ -24,6 +26,14 @@ def fill(template: str, **parts) -> Markup:
     for key, part in parts.items():
         out = out.replace("{" + key + "}", escape(part))
     return out
+
+
+def sequence_choices(t: dict) -> dict:
+    """The `order` and `frame` choices of a widget that takes any of the 24 conventions, grouped
+    and named in the page's language."""
+    orders = [(t["sequence-tait-bryan"], [(s, "–".join(s)) for s in TAIT_BRYAN]),
+              (t["sequence-proper"], [(s, "–".join(s)) for s in PROPER_EULER])]
+    return {"orders": orders, "frames": [("", [(f, t[f]) for f in FRAMES])]}
 
 
 def runtime_messages(t: dict, keys=()) -> str:

@@ -2,7 +2,7 @@
 name for the convention, its three numbers in its call's order, and a program to copy."""
 from widgets.conventions import LIBRARIES
 from widgets.library_snippets import LANGUAGE
-from widgets.rotations import FRAMES, PROPER_EULER, TAIT_BRYAN
+from hooks.markup import sequence_choices
 
 NAME = "conventions"
 # Each row's note: the same numbers under the library's name, or the orientation re-expressed.
@@ -70,8 +70,6 @@ STRINGS = {
 
 
 def context(params: dict, data: dict, spec: dict, t: dict) -> dict:
-    orders = [(t["sequence-tait-bryan"], [(s, "–".join(s)) for s in TAIT_BRYAN]),
-              (t["sequence-proper"], [(s, "–".join(s)) for s in PROPER_EULER])]
     libraries = [{"key": key, "name": LIBRARY_NAMES[key], "call": CALLS[key], "language": LANGUAGE[key],
                   "language_name": LANGUAGE_NAMES[LANGUAGE[key]]} for key in LIBRARIES]
-    return {"orders": orders, "frames": [("", [(f, t[f]) for f in FRAMES])], "libraries": libraries}
+    return {**sequence_choices(t), "libraries": libraries}

@@ -1,7 +1,7 @@
 """Data of `euler-recovery`: a quaternion typed or the object dragged, any of the 24
 conventions, and the Euler angles recovered: both solutions, their formulas, the lock."""
 from widgets.euler_recovery import FAMILY_THIRDS, QUATERNION
-from widgets.rotations import FRAMES, PROPER_EULER, TAIT_BRYAN
+from hooks.markup import sequence_choices
 
 NAME = "euler-recovery"
 SAY_KEYS = ("lock-at", "lock-near", "lock-far", "lock-at-figure", "lock-near-figure", "lock-far-figure",
@@ -83,7 +83,4 @@ STRINGS = {
 
 
 def context(params: dict, data: dict, spec: dict, t: dict) -> dict:
-    orders = [(t["sequence-tait-bryan"], [(s, "–".join(s)) for s in TAIT_BRYAN]),
-              (t["sequence-proper"], [(s, "–".join(s)) for s in PROPER_EULER])]
-    return {"orders": orders, "frames": [("", [(f, t[f]) for f in FRAMES])],
-            "components": QUATERNION, "turns": TURNS, "family_thirds": FAMILY_THIRDS[1:]}
+    return {**sequence_choices(t), "components": QUATERNION, "turns": TURNS, "family_thirds": FAMILY_THIRDS[1:]}

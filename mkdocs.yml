@@ -40,6 +40,7 @@ nav:
       - interpolation.md
       - no-escape.md
       - conventions.md
+      - lock-flight.md
 
 plugins:
   - search:

@@ -8,15 +8,16 @@ PAGES = {
     "interpolation": {"zh": "/interpolation/", "en": "/en/interpolation/"},
     "no-escape": {"zh": "/no-escape/", "en": "/en/no-escape/"},
     "conventions": {"zh": "/conventions/", "en": "/en/conventions/"},
+    "lock-flight": {"zh": "/lock-flight/", "en": "/en/lock-flight/"},
 }
 # Reading order: the navigation's, and the previous / next links'.
-ORDER = ["index", "article", "recovery", "interpolation", "no-escape", "conventions"]
+ORDER = ["index", "article", "recovery", "interpolation", "no-escape", "conventions", "lock-flight"]
 # The companion pages took section 0.4 of the article, with these widgets.
 COMPANIONS = ["recovery", "interpolation", "no-escape"]
 # The pages written beyond the note from the start, not moved from the article.
-BEYOND = ["conventions"]
-HOME = {"euler-recovery": "recovery", "interpolation": "interpolation", "conventions": "conventions"}
-WIDGET_PAGES = ["article", "recovery", "interpolation", "conventions"]
+BEYOND = ["conventions", "lock-flight"]
+HOME = {"euler-recovery": "recovery", "interpolation": "interpolation", "conventions": "conventions", "lock-flight": "lock-flight"}
+WIDGET_PAGES = ["article", "recovery", "interpolation", "conventions", "lock-flight"]
 
 
 def page_of(widget: str, lang: str) -> str:

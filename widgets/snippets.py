@@ -58,6 +58,9 @@ COMMENTS = {
         "ip-head": "# 两个关键帧（内旋 x–y′–z″，即 scipy 的 \"XYZ\"），时刻 t：角度线性插值对比 slerp。",
         "ip-linear": "# 每个角分别线性插值：s + t·(e − s)。",
         "ip-slerp": "# slerp：沿两个单位四元数之间的大圆弧前进。",
+        "lf-head": "# 从内旋 x–y′–z″ 角（scipy 的 \"XYZ\"）s1、s2、s3 出发，以世界坐标中的角速度 w1、w2、w3（度/秒）匀速转动，看 t 秒时的角度及其变化率。",
+        "lf-exact": "# t 时刻的姿态：先转到起始姿态，再绕 ω 的方向转过 |ω|·t。",
+        "lf-rates": "# ω = J θ̇，J 的三列是三次转动各自的转轴（在世界坐标中）；解出 θ̇。在万向锁处 det J = cos b = 0，变化率没有定义。",
     },
     "en": {
         "R-doc": "Rotation by `degrees` about the world axis `axis` (right-handed, column vectors, matrix on the left).",
@@ -88,6 +91,9 @@ COMMENTS = {
         "ip-head": "# Two keyframes (intrinsic x–y′–z″, scipy's \"XYZ\") and the time t: angles interpolated linearly against slerp.",
         "ip-linear": "# Each angle linearly: s + t·(e − s).",
         "ip-slerp": "# Slerp: along the great arc between the two unit quaternions.",
+        "lf-head": "# From intrinsic x–y′–z″ angles (scipy's \"XYZ\") s1, s2, s3, a turn at the constant angular velocity w1, w2, w3 (degrees per second, world axes): the angles and their rates at t seconds.",
+        "lf-exact": "# The orientation at t: the start, then a turn by |ω|·t about ω's direction.",
+        "lf-rates": "# ω = J θ̇, where J's columns are the three turns' axes in world coordinates; solve for θ̇. At the lock det J = cos b = 0 and the rates are not defined.",
     },
 }
 
@@ -248,3 +254,21 @@ def interpolation(start, end, t: float) -> dict:
             "slerp = Slerp([0, 1], keyframes)([t]).as_matrix()[0]"]
     values = {**{f"s{n + 1}": v for n, v in enumerate(start)}, **{f"e{n + 1}": v for n, v in enumerate(end)}, "t": t}
     return each_lang(lambda lang: script(COMMENTS[lang]["ip-head"], values, body, ["euler", "slerp"], lang))
+
+
+def lock_flight(start, omega, t: float) -> dict:
+    """The angles at t by scipy, and their rates from ω by solving ω = J θ̇ with J built from the
+    turns' axes (the page uses the closed form)."""
+    body = ["{lf-exact}",
+            "w = np.radians([w1, w2, w3])",
+            'R0 = Rotation.from_euler("XYZ", [s1, s2, s3], degrees=True)',
+            'a, b, c = (Rotation.from_rotvec(t * w) * R0).as_euler("XYZ")',
+            "angles = np.degrees([a, b, c])",
+            "",
+            "{lf-rates}",
+            "J = np.array([[1.0, 0.0, np.sin(b)],",
+            "              [0.0, np.cos(a), -np.sin(a) * np.cos(b)],",
+            "              [0.0, np.sin(a), np.cos(a) * np.cos(b)]])",
+            "rates = np.degrees(np.linalg.solve(J, w))"]
+    values = {**{f"s{n + 1}": v for n, v in enumerate(start)}, **{f"w{n + 1}": v for n, v in enumerate(omega)}, "t": t}
+    return each_lang(lambda lang: script(COMMENTS[lang]["lf-head"], values, body, ["angles", "rates"], lang, helpers=()))

@@ -107,9 +107,16 @@ def messages(name: str, lang: str) -> dict:
     return {**STRINGS[lang], **MODULES[name].STRINGS[lang]}
 
 
-def assert_shows(state: dict, name: str, params: dict, lang: str, label: str = ""):
-    """Every displayed number, text, message and attribute is CPython's for `params`."""
-    data = api.call(name, params)
+def without(state: dict, own) -> dict:
+    """A widget's state or data with the keys `own` left out of each kind."""
+    return {kind: {k: v for k, v in values.items() if k not in own} if isinstance(values, dict) else values
+            for kind, values in state.items()}
+
+
+def assert_shows(state: dict, name: str, params: dict, lang: str, label: str = "", own=()):
+    """Every displayed number, text, message and attribute is CPython's for `params`, but the
+    keys `own`: those the platform's maths library decides in the last bit (checked apart)."""
+    data, state = without(api.call(name, params), own), without(state, own)
     t = messages(name, lang)
     assert "error" not in data, data
     assert state["matrices"] == data.get("matrices", {}), label
@@ -128,10 +135,10 @@ def assert_shows(state: dict, name: str, params: dict, lang: str, label: str = "
                 assert {a: attrs.get(a) for a in data[kind][key]} == data[kind][key], (label, kind, key)
 
 
-def assert_matches(widget, name: str, params: dict, label: str = "") -> dict:
+def assert_matches(widget, name: str, params: dict, label: str = "", own=()) -> dict:
     """What the widget shows now is CPython's for `params`, in the page's language; returns it."""
     state = read(widget)
-    assert_shows(state, name, params, widget.evaluate("w => document.documentElement.lang"), label)
+    assert_shows(state, name, params, widget.evaluate("w => document.documentElement.lang"), label, own)
     return state
 
 
@@ -161,14 +168,15 @@ def prerendered(browser, url: str, name: str) -> dict:
         static.close()
 
 
-def open_live(browser, site, lang: str, name: str, params: dict):
+def open_live(browser, site, lang: str, name: str, params: dict, own=()):
     """Open the widget's page in `lang` and check the widget's first live state: CPython's for
-    `params`, and the same as the prerendered one. Returns (page, widget, that state)."""
+    `params`, and the same as the prerendered one (but the keys `own`, see assert_shows).
+    Returns (page, widget, that state)."""
     before = prerendered(browser, site.url + page_of(name, lang), name)
     page = site.open(page_of(name, lang))
     widget = page.locator(f'[data-widget="{name}"]').first
-    live = assert_matches(widget, name, params, "live start")
-    assert live == before, "prerendered state differs from the live one"
+    live = assert_matches(widget, name, params, "live start", own)
+    assert without(live, own) == without(before, own), "prerendered state differs from the live one"
     return page, widget, live
 
 

@@ -200,6 +200,18 @@ def test_slerp_formula(a, b, t):
     assert np.isclose(2 * omega, (Rotation.from_quat(q0).inv() * Rotation.from_quat(q1)).magnitude(), atol=1e-7)
 
 
+@given(t=st.tuples(angle, st.floats(-1.5, 1.5), angle), w=st.tuples(angle, angle, angle))
+def test_angle_rates_from_the_angular_velocity(t, w):
+    """The rates the lock-flight page solves for, written as it writes them, turn the body at ω:
+    stepping scipy's angles by h times them moves it by h ω, to first order."""
+    a, b, _ = t
+    c_dot = (w[2] * np.cos(a) - w[1] * np.sin(a)) / np.cos(b)
+    rates = (w[0] - c_dot * np.sin(b), w[1] * np.cos(a) + w[2] * np.sin(a), c_dot)
+    h = 1e-7
+    moved = Rotation.from_euler("XYZ", np.add(t, np.multiply(h, rates)))
+    assert np.allclose((moved * Rotation.from_euler("XYZ", t).inv()).as_rotvec() / h, w, atol=1e-4 * (1 + abs(c_dot)))
+
+
 # The start of each display formula in the article, and the test that checks it.
 FORMULAS = [
     (r"R_x(\theta) = \begin{bmatrix}", test_elementary_matrices),
@@ -225,6 +237,7 @@ FORMULAS = [
     (r"\begin{gathered}" "\n" r"\theta_2 = \operatorname{atan2}\left(E_{13},", test_angles_recovered_from_the_matrix),
     (r"\boldsymbol{\omega} = \dot\theta_1", test_angular_velocity_of_the_angle_rates),
     (r"\operatorname{slerp}(q_0, q_1; t)", test_slerp_formula),
+    (r"\dot\theta_2 = \omega_y\cos\theta_1", test_angle_rates_from_the_angular_velocity),
 ]
 
 

@@ -58,6 +58,8 @@ CASES = [
     ("euler-recovery-1", "qw", "1", {"R": q_matrix(1, .5, .5, .5)}),
     ("interpolation-1", "t", "0.25", {"euler": lerp(S, E, .25), "slerp": slerp(S, E, .25)}),
     ("conventions-1", "a1", "45", {"R": rotation("ZYX", [45, 20, 10])}),
+    # The near miss at 2.5 s: an eighth of a turn about the world's z after the start Rx(89.5°).
+    ("lock-flight-1", "t", "2.5", {"E": chain("zx", [45, 89.5])}),
     ("conjugation-1", "beta", "60", {
         "rodrigues": chain("xyx", [30, 60, -30]), "conjugate": chain("xyx", [30, 60, -30]),
         "RypRx": chain("xyx", [30, 60, -30]) @ rotation("X", [30]), "RxRy": chain("xy", [30, 60])}),
@@ -67,8 +69,8 @@ STEPPERS = [("figure-stepper-2", rotation("X", [40])), ("figure-stepper-3", rota
             ("figure-stepper-4", np.eye(3)), ("figure-stepper-5", rotation("X", [30])),
             ("figure-stepper-6", np.eye(3)), ("figure-stepper-7", rotation("Z", [30])),
             ("figure-stepper-8", rotation("X", [30]))]
-# The widgets of each page that has some (18 in all).
-WIDGET_COUNT = {"article": 15, "recovery": 1, "interpolation": 1, "conventions": 1}
+# The widgets of each page that has some (19 in all).
+WIDGET_COUNT = {"article": 15, "recovery": 1, "interpolation": 1, "conventions": 1, "lock-flight": 1}
 
 
 def on(where: str, lang: str, cases: list) -> list:

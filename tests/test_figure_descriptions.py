@@ -16,6 +16,7 @@ from widgets.scene import body_axes
 from widgets.params import validate
 
 FIGURE = re.compile(r'<svg class="gl-figure[^"]*"[^>]*aria-describedby="([^"]+)"[^>]*>(.*?)</svg>', re.S)
+CHART = re.compile(r'<svg class="gl-chart"[^>]*aria-describedby="([^"]+)"[^>]*>(.*?)</svg>', re.S)
 CJK = re.compile(r"[\u4e00-\u9fff]")
 angle = st.floats(-180, 180, allow_nan=False)
 
@@ -35,23 +36,31 @@ CASES += [("figure-stepper", {"figure": str(n)}) for n in range(1, 9)]
 @pytest.mark.parametrize("name, given_params", CASES)
 def test_every_figure_is_described_by_live_words_in_its_language(name, given_params, lang):
     html, data = rendered(name, lang, given_params)
-    figures = FIGURE.findall(html)
-    assert figures, f"{name} draws no figure"
+    figures, charts = FIGURE.findall(html), CHART.findall(html)
+    assert figures or charts, f"{name} draws no figure"
     t = messages(name, lang)
     for described_by, inner in figures:
         desc_id, *hint = described_by.split()
         assert hint == ["w1-hint"] and '<span id="w1-hint">' in html  # the visible hint: how to turn it
-        desc = re.search(rf'<desc id="{desc_id}">(.*?)</desc>', inner, re.S)
-        assert desc, f"{name}: aria-describedby={desc_id} names no <desc> in the figure"
-        body = desc.group(1)
-        live = dict(re.findall(r'<span data-text="([^"]+)">([^<]*)</span>', body))
+        live = described(name, desc_id, inner, data, t, lang)
         assert sorted(k[-5:] for k in live if k.endswith(("dir-x", "dir-y", "dir-z"))) == ["dir-x", "dir-y", "dir-z"]
-        for key, shown in live.items():
-            assert shown == data["text"][key], (name, key)
-        for key, shown in re.findall(r'<span data-say="([^"]+)">([^<]*)</span>', body):
-            assert unescape(shown) == t[data["say"][key]], (name, key)
-        words = unescape(re.sub(r"<[^>]+>", "", body))
-        assert bool(CJK.search(words)) == (lang == "zh"), words
+    for described_by, inner in charts:  # a chart says what it shows with numbers, not only "a chart"
+        assert len(described(name, described_by, inner, data, t, lang)) >= 2, (name, described_by)
+
+
+def described(name, desc_id, inner, data, t, lang) -> dict:
+    """The live values of the figure's <desc>, checked to be the widget's data in the page's words."""
+    desc = re.search(rf'<desc id="{desc_id}">(.*?)</desc>', inner, re.S)
+    assert desc, f"{name}: aria-describedby={desc_id} names no <desc> in the figure"
+    body = desc.group(1)
+    live = dict(re.findall(r'<span data-text="([^"]+)">([^<]*)</span>', body))
+    for key, shown in live.items():
+        assert shown == data["text"][key], (name, key)
+    for key, shown in re.findall(r'<span data-say="([^"]+)">([^<]*)</span>', body):
+        assert unescape(shown) == t[data["say"][key]], (name, key)
+    words = unescape(re.sub(r"<[^>]+>", "", body))
+    assert bool(CJK.search(words)) == (lang == "zh"), words
+    return live
 
 
 @given(angle, angle, angle)

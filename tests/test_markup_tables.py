@@ -11,7 +11,7 @@ def test_every_widget_template_has_its_markup_module_found_by_name():
     templates = {p.stem for p in (ROOT / "hooks" / "markup" / "templates").glob("*.html")}
     assert set(found) == templates == {"commutativity", "composition-stepper", "conjugation", "conventions", "euler-recovery",
                                        "extrinsic-lock", "figure-stepper", "fourth-gimbal", "frame-explorer",
-                                       "gimbal-lock-lab", "interpolation"}
+                                       "gimbal-lock-lab", "interpolation", "lock-flight"}
     for name, module in found.items():
         assert module.NAME == name and module.__name__ == "hooks.markup." + name.replace("-", "_")
 

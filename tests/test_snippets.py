@@ -189,6 +189,17 @@ def interpolation(p):
             "slerp": Slerp([0, 1], keys)([p["t"]]).as_matrix()[0]}
 
 
+def lock_flight(p):
+    start, omega = [p[f"s{n}"] for n in (1, 2, 3)], [p[f"w{n}"] for n in (1, 2, 3)]
+    turned = Rotation.from_rotvec(p["t"] * np.asarray(omega), degrees=True) * Rotation.from_euler("XYZ", start, degrees=True)
+    return {"E": turned.as_matrix()}
+
+
+rate = st.floats(-90.0, 90.0)
+# Runs whose time shown is off the lock (there scipy warns, and the rates are not defined).
+lock_flights = st.fixed_dictionaries({"s1": angles, "s2": st.floats(-90.0, 90.0), "s3": angles, "w1": rate, "w2": rate,
+                                      "w3": rate, "t": st.floats(0.0, 10.0)}).filter(
+    lambda p: abs(lock_flight(p)["E"][0, 2]) < 0.9999)
 component = st.floats(-1.0, 1.0, allow_nan=False)
 # Quaternions off the lock of x-y′-z″ (there scipy warns, which the test's strictness turns into an error).
 quaternions = st.fixed_dictionaries({"qw": component, "qx": component, "qy": component, "qz": component}).filter(
@@ -209,6 +220,7 @@ ORACLES = {
     "euler-recovery": (quaternions, euler_recovery),
     "interpolation": (st.fixed_dictionaries({**{f"{k}{n}": angles for k in "se" for n in (1, 2, 3)},
                                              "t": st.floats(0.0, 1.0)}), interpolation),
+    "lock-flight": (lock_flights, lock_flight),
 }
 
 
@@ -291,3 +303,22 @@ def test_a_snippet_showing_one_matrix_prints_it_plainly_and_several_one_per_para
         lab = api.call("gimbal-lock-lab", {})["code"]["python"][lang]
         last = lab.rstrip("\n").splitlines()[-1]
         assert last.startswith("print(") and last.endswith(", sep='\\n\\n')") and last.count(",") >= 2, last
+
+
+
+@settings(max_examples=30, deadline=None)
+@given(params=lock_flights)
+def test_lock_flight_snippet_prints_scipys_angles_and_rates_that_turn_at_omega(params):
+    """Its angles are scipy's at t, and stepping them by h times its rates turns the body by h ω
+    (scipy's rotations, to first order); the page shows the same rates."""
+    data = api.call("lock-flight", params)
+    turned = Rotation.from_matrix(lock_flight(params)["E"])
+    omega = [params[f"w{n}"] for n in (1, 2, 3)]
+    for lang, script in data["code"]["python"].items():
+        ns, printed = run(script)
+        assert np.abs(ns["angles"] - turned.as_euler("XYZ", degrees=True)).max() <= 1e-9, lang
+        h = 1e-7
+        moved = Rotation.from_euler("XYZ", ns["angles"] + h * ns["rates"], degrees=True)
+        assert np.allclose(np.degrees((moved * turned.inv()).as_rotvec()) / h, omega, atol=1e-3 * (1 + np.abs(ns["rates"]).max()))
+        assert np.allclose([float(data["text"][f"rate-{n}"]) for n in (1, 2, 3)], ns["rates"], atol=0.005 + 1e-9)
+        assert str(ns["rates"]) in printed and str(ns["angles"]) in printed, lang

@@ -13,7 +13,7 @@ from . import charts
 from . import quaternion as quat
 from .attitude import angles_of, integrated, locked, orientations, peak, rates
 from .charts import Scale, polyline, sci, x_px, y_px
-from .formatting import fmt
+from .formatting import fmt, fmt_matrix
 from .params import Angle, Choice, Number
 from .pole_digits import DISTANCES, DTYPES, FORMS, errors, table
 from .snippets import lock_flight as snippet
@@ -130,7 +130,8 @@ def render(s1, s2, s3, w1, w2, w3, t, dt) -> dict:
         for form in FORMS:
             text[f"now-{name}-{form}"] = sci(float(errors([max(distance, 1e-300)], dtype)[form][0]))
     text.update(digit_peaks())
-    return {"text": text, "svg": svg, "say": say, "code": {"python": snippet(start, omega, t)}}
+    return {"matrices": {"E": fmt_matrix(quat.to_matrix(q_now[0]))}, "text": text, "svg": svg, "say": say,
+            "code": {"python": snippet(start, omega, t)}}
 
 
 def digit_peaks() -> dict:

@@ -257,12 +257,14 @@ def interpolation(start, end, t: float) -> dict:
 
 
 def lock_flight(start, omega, t: float) -> dict:
-    """The angles at t by scipy, and their rates from ω by solving ω = J θ̇ with J built from the
-    turns' axes (the page uses the closed form)."""
+    """The orientation and angles at t by scipy, and the angles' rates from ω by solving ω = J θ̇
+    with J built from the turns' axes (the page uses the closed form)."""
     body = ["{lf-exact}",
             "w = np.radians([w1, w2, w3])",
             'R0 = Rotation.from_euler("XYZ", [s1, s2, s3], degrees=True)',
-            'a, b, c = (Rotation.from_rotvec(t * w) * R0).as_euler("XYZ")',
+            "turned = Rotation.from_rotvec(t * w) * R0",
+            "E = turned.as_matrix()",
+            'a, b, c = turned.as_euler("XYZ")',
             "angles = np.degrees([a, b, c])",
             "",
             "{lf-rates}",
@@ -271,4 +273,4 @@ def lock_flight(start, omega, t: float) -> dict:
             "              [0.0, np.sin(a), np.cos(a) * np.cos(b)]])",
             "rates = np.degrees(np.linalg.solve(J, w))"]
     values = {**{f"s{n + 1}": v for n, v in enumerate(start)}, **{f"w{n + 1}": v for n, v in enumerate(omega)}, "t": t}
-    return each_lang(lambda lang: script(COMMENTS[lang]["lf-head"], values, body, ["angles", "rates"], lang, helpers=()))
+    return each_lang(lambda lang: script(COMMENTS[lang]["lf-head"], values, body, ["E", "angles", "rates"], lang, helpers=()))

@@ -318,9 +318,7 @@
         if (value === undefined) continue;
         if (angle.range) angle.range.value = String(value);
         if (angle.number) angle.number.value = String(value);
-        if (angle.range && angle.number) {
-          angle.range.setAttribute("aria-valuetext", this.msg["degrees-valuetext"].replace("{value}", String(value)));
-        }
+        if (angle.range && angle.number) this.speak(angle, value);
         this.values[name] = value;
       }
       if (this.animated && this.animated in params) this.values[this.animated] = params[this.animated];
@@ -414,13 +412,16 @@
       this.showMessage(problem);
     }
 
+    // A pair's slider says its value in words: degrees, or its own unit (data-spoken).
+    speak(angle, value) {
+      const words = this.msg[angle.range.dataset.spoken || "degrees-valuetext"];
+      angle.range.setAttribute("aria-valuetext", words.replace("{value}", String(value)));
+    }
+
     accept(angle, value) {
       const name = (angle.range || angle.number).name;
       this.values[name] = value;
-      if (angle.range && angle.number) {
-        const words = this.msg[angle.range.dataset.spoken || "degrees-valuetext"]; // a pair's value, spoken
-        angle.range.setAttribute("aria-valuetext", words.replace("{value}", String(value)));
-      }
+      if (angle.range && angle.number) this.speak(angle, value);
       if (angle.number) angle.number.removeAttribute("aria-invalid");
       this.invalid.delete(name);
       this.markNudges();

@@ -252,3 +252,19 @@ def test_the_thresholds_sit_where_the_libraries_put_them():
     # three.js: |E13| ≥ 0.9999999, i.e. cos d ≥ 0.9999999.
     assert float(data["svg"]["digits-threshold-threejs"]["x1"]) == pytest.approx(x(math.acos(0.9999999)), abs=0.06)
     assert charts.sci(math.acos(0.9999999)) == "4.5 × 10⁻⁴"
+
+
+def test_the_thresholds_are_cited_from_the_sources_installed():
+    """The files the page names hold the thresholds it states, in the versions the tests run."""
+    root = Path(__file__).parents[1]
+    euler_js = (root / "node_modules" / "three" / "src" / "math" / "Euler.js").read_text(encoding="utf-8")
+    assert "setFromRotationMatrix" in euler_js and "Math.abs( m13 ) < 0.9999999" in euler_js
+    import transforms3d.euler
+    assert "_EPS4 = np.finfo(float).eps * 4.0" in Path(transforms3d.euler.__file__).read_text(encoding="utf-8")
+    assert 4 * np.finfo(float).eps == pytest.approx(8.9e-16, rel=0.01)
+    assert Rotation.__module__ == "scipy.spatial.transform._rotation"  # compiled from _rotation.pyx
+    with pytest.warns(UserWarning, match="Gimbal lock detected"):
+        Rotation.from_euler("XYZ", [0.0, math.pi / 2 - 0.9e-7, 0.0]).as_euler("XYZ")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        Rotation.from_euler("XYZ", [0.0, math.pi / 2 - 1.1e-7, 0.0]).as_euler("XYZ")

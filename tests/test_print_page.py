@@ -18,13 +18,13 @@ def test_print_shows_figures_and_matrices_but_no_controls(site, page, lang):
         assert shown == [], shown[:5]
         for text in page.locator(".gl-widget [data-role='status'], .gl-widget .gl-hint").all():
             assert not text.is_visible(), text.text_content()
-        for kind in ("svg.gl-figure", "[data-matrix]", ".gl-widget figcaption"):
+        for kind in ("svg:is(.gl-figure, .gl-chart)", "[data-matrix]", ".gl-widget figcaption"):
             items = page.locator(f".md-content {kind}")
             assert items.count() > 0 and all(i.is_visible() for i in items.all()), kind
         # Whole widgets may split between pages; only a figure or a matrix is kept in one piece.
         for box in page.locator(".gl-widget, .gl-widget figure.gl-stepper").all():
             assert box.evaluate("el => getComputedStyle(el).breakInside") == "auto"
-        for piece in page.locator("svg.gl-figure, .gl-matrix-box").all():
+        for piece in page.locator("svg.gl-figure, svg.gl-chart, .gl-matrix-box").all():
             assert piece.evaluate("el => getComputedStyle(el).breakInside") == "avoid"
 
 

@@ -10,18 +10,28 @@ pytestmark = pytest.mark.page
 LINKS = ("fourth-gimbal", "rotation-matrices", "more-rotations")
 NEAR = 100  # px below the header's bottom edge
 
-# A position that stays put over two frames (a smooth scroll or a late layout would not).
-STILL = """id => new Promise(resolve => {
-  const where = () => document.getElementById(id).getBoundingClientRect().top;
+def still(where: str, arg: str = "") -> str:
+    """A promise that resolves once the number `where` computes stays put over two frames (a smooth
+    scroll or a late layout would not)."""
+    return f"""{arg or "()"} => new Promise(resolve => {{
+  const where = () => {where};
   let last = where(), still = 0;
-  const look = () => requestAnimationFrame(() => {
+  const look = () => requestAnimationFrame(() => {{
     const now = where();
     still = now === last ? still + 1 : 0;
     last = now;
     still >= 2 ? resolve(now) : look();
-  });
+  }});
   look();
-})"""
+}})"""
+
+
+STILL = still("document.getElementById(id).getBoundingClientRect().top", "id")
+# The header's language selector, once the pointer would land on it (-1 while something covers it):
+# closing the search lays the header out again, and a pointer aimed at the selector meanwhile
+# lands on the search field.
+SELECTOR_STILL = still("""(() => { const s = document.querySelector('.md-header .md-select'), r = s.getBoundingClientRect();
+    return s.contains(document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2)) ? r.left : -Math.random(); })()""")
 
 
 @pytest.fixture
@@ -159,6 +169,7 @@ def test_using_the_header_never_scrolls_the_article(site, page, lang):
         page.evaluate(STILL, "appendix")
         assert page.evaluate("() => scrollY") == here, f"{lang}: focusing {stop} scrolled the page"
     page.keyboard.press("Escape")
+    page.evaluate(SELECTOR_STILL)
     other = page.locator(f'.md-header a.md-select__link:not([hreflang="{lang}"])').first
     page.locator(".md-header .md-select").hover()
     other.hover()  # the switcher names the section being read once pointed at

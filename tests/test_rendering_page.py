@@ -38,7 +38,7 @@ def test_no_form_field_is_inside_a_part_that_content_visibility_skips(site, page
 @pytest.mark.parametrize("lang", ARTICLE)
 def test_each_widget_still_skips_its_figures_and_readouts_off_screen(site, page, lang):
     parts = [part for _ in each_widget_page(site, lang) for part in page.evaluate(SKIPPED_PARTS)]
-    assert len(parts) == 18  # every widget of every page
+    assert len(parts) == 19  # every widget of every page
     assert [name for name, skipped in parts if skipped == 0] == []
     # And the article's own blocks around them are skipped too (the article is the longest page).
     site.open(ARTICLE[lang])

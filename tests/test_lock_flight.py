@@ -268,3 +268,64 @@ def test_the_thresholds_are_cited_from_the_sources_installed():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         Rotation.from_euler("XYZ", [0.0, math.pi / 2 - 1.1e-7, 0.0]).as_euler("XYZ")
+
+
+def test_a_narrow_spike_between_samples_is_found():
+    """Missing the lock by 0.01°, θ̇3 peaks at 18° / sin 0.01° (by hand) for well under a
+    millisecond: far narrower than the 25 ms between samples."""
+    top, when = attitude.peak((89.99, 0.0, 0.0), (0.0, 0.0, 18.0), TIMES)
+    assert top == pytest.approx(18.0 / math.sin(math.radians(0.01)), rel=1e-4)
+    assert when == pytest.approx(5.0, abs=1e-4)
+    # Far from it the same turn peaks at 5 s too, where θ1 = 0 and θ2 = 30°: θ̇3 = 18° / cos 30°.
+    assert attitude.peak((30.0, 0.0, 0.0), (0.0, 0.0, 18.0), TIMES)[0] == pytest.approx(18.0 / math.cos(math.radians(30)), rel=1e-6)
+
+
+def test_rates_at_and_near_the_lock():
+    at = attitude.rates(np.array([[math.pi / 2, math.pi / 2, 0.0]]), (0.0, 0.0, 18.0))
+    assert np.isnan(at).all()
+    near = attitude.rates(np.array([[0.0, math.pi / 2 - 1e-6, 0.0]]), (0.0, 0.0, 18.0))[0]
+    # θ̇3 = ω_z cos θ1 / cos θ2 and θ̇1 = −θ̇3 sin θ2, by hand.
+    assert near[2] == pytest.approx(18.0 / math.sin(1e-6), rel=1e-9)
+    assert near[0] == pytest.approx(-near[2] * math.cos(1e-6), rel=1e-9) and near[1] == pytest.approx(0.0, abs=1e-9)
+    assert attitude.locked(np.array([math.pi / 2 - 0.9e-7, -math.pi / 2 + 0.9e-7, math.pi / 2 - 1.1e-7])).tolist() == [True, True, False]
+
+
+def test_a_body_at_rest_stays_at_its_start():
+    q = attitude.orientations((10.0, 20.0, 30.0), (0.0, 0.0, 0.0), TIMES)
+    want = Rotation.from_euler("XYZ", [10, 20, 30], degrees=True).as_quat()
+    assert q.shape == (401, 4) and np.allclose(np.roll(q, -1, axis=1), want)
+    assert np.all(attitude.rates_at((10.0, 20.0, 30.0), (0.0, 0.0, 0.0), [1.0]) == 0.0)
+
+
+def test_the_readouts_in_words_by_hand():
+    near = api.call("lock-flight", preset("near"))["text"]
+    assert near["t"] == "5.00" and near["reach"] == "5000"
+    # q0 = (cos 44.75°, sin 44.75°, 0, 0); half a turn about z later, (0, 0, sin 44.75°, cos 44.75°).
+    assert near["q-start"] == "0.71, 0.70, 0.00, 0.00" and near["q-end"] == "0.00, 0.00, 0.70, 0.71"
+    assert near["distance"] == charts.sci(math.radians(0.5)) == "8.7 × 10⁻³"
+    assert [near[f"angles-ytick-{i}"] for i in range(5)] == ["-180", "-90", "0", "90", "180"]
+    assert [near[f"quaternion-ytick-{i}"] for i in range(5)] == ["-1", "-0.5", "0", "0.5", "1"]
+    assert [near[f"angles-xtick-{i}"] for i in range(6)] == ["0", "2", "4", "6", "8", "10"]
+    assert [near[f"digits-xtick-{i}"] for i in range(5)] == ["10⁻⁹", "10⁻⁷", "10⁻⁵", "10⁻³", "10⁻¹"]
+    assert [near[f"digits-ytick-{i}"] for i in range(5)] == ["10⁻¹⁶", "10⁻¹²", "10⁻⁸", "10⁻⁴", "10⁰"]
+    far = api.call("lock-flight", preset("far", t=0.0))
+    assert far["text"]["range-2"] == "0.00° … 30.00°" and far["text"]["reach"] == "50"
+    assert far["svg"]["digits-marker"]["visibility"] == "hidden"  # π/2 from the lock, off the scale
+    # At the body's distance the errors are those of the hand estimate: ε/2 over sin d, and more.
+    d, eps = math.radians(0.5), np.finfo(np.float64).eps
+    assert 0 < number(near["now-float64-asin"]) <= eps / 2 / math.sin(d) + eps
+    assert number(near["now-float32-asin"]) > 1e3 * number(near["now-float64-asin"])
+    table = pole_digits.table()
+    assert number(near["peak-float64-asin"]) == pytest.approx(table["float64", "asin"].max(), rel=0.05)
+
+
+def test_the_digits_chart_spans_its_axes():
+    svg = api.call("lock-flight", {})["svg"]
+    for key in ("digits-float64-asin", "digits-float64-atan2", "digits-float32-asin", "digits-float32-atan2"):
+        points = path_points(svg[key]["d"])
+        assert len(points) == 81 and points[0][0] == 50.0 and points[-1][0] == 344.0, key
+        assert all(10.0 <= y <= 164.0 for _, y in points), key
+    # 10⁻¹⁶ on an axis from 10⁻¹⁷ to 1: a seventeenth of the way up.
+    assert svg["digits-ytick-0"]["y1"] == f"{164 - 154 / 17:.1f}" and svg["digits-ytick-4"]["y1"] == "10.0"
+    # The rates' axis: ±reach at the box's edges.
+    assert svg["rates-ytick-0"]["y1"] == "164.0" and svg["rates-ytick-4"]["y1"] == "10.0"

@@ -65,14 +65,15 @@ def power_label(exponent: int) -> str:
 
 
 def sci(v: float, digits: int = 2) -> str:
-    """A positive number in scientific notation as printed, 2 significant digits: 6.9 × 10⁻⁶;
-    between 0.01 and 1000 plainly."""
+    """A number to `digits` significant digits as printed: 6.9 × 10⁻⁶, but plainly from 0.01 to
+    999 (0.023, 1.8, 150)."""
     if v == 0.0:
         return "0"
-    if 0.01 <= abs(v) < 1000:
-        return f"{v:.{digits}g}"
     mantissa, exponent = f"{v:.{digits - 1}e}".split("e")
-    return f"{mantissa} × {power_label(int(exponent))}"
+    power = int(exponent)
+    if -2 <= power <= 2:
+        return f"{float(mantissa + 'e' + exponent):.{max(0, digits - 1 - power)}f}"
+    return f"{mantissa} × {power_label(power)}"
 
 
 def ticks(prefix: str, axis: str, scale: Scale, values, labels) -> tuple:

@@ -111,7 +111,7 @@ def render(s1, s2, s3, w1, w2, w3, t, dt) -> dict:
 
     say = {"rates-note": "rates-lock" if lock_now else "rates-exact"}
     text.update({"t": fmt(t, 2), "peak-rate": fmt(top, 2), "peak-time": fmt(top_time, 2),
-                 "reach": f"{reach:g}", "distance": sci(math.degrees(distance))})
+                 "reach": f"{reach:g}", "distance": sci(distance)})
     for n in range(3):
         text[f"angle-{n + 1}"] = fmt(math.degrees(now[n]), 2) + "°"
         text[f"rate-{n + 1}"] = "—" if lock_now else fmt(float(now_rates[n]), 2)

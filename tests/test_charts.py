@@ -54,3 +54,9 @@ def test_a_marker_is_drawn_at_its_value_or_hidden_off_the_scale():
         assert charts.marker("m", log, off)["m"]["x1"] == "50", off
     assert charts.marker("m", Scale(0.0, 10.0), -0.1)["m"]["visibility"] == "hidden"
     assert charts.marker("m", Scale(0.0, 10.0), 10.0)["m"]["visibility"] == "visible"
+
+
+def test_a_marker_at_either_end_of_a_linear_scale_is_drawn():
+    for v, x in ((0.0, "50.0"), (10.0, "344.0")):
+        assert charts.marker("m", Scale(0.0, 10.0), v)["m"] == {"x1": x, "x2": x, "y1": "10", "y2": "164", "visibility": "visible"}
+    assert charts.marker("m", Scale(1e-9, 1e-1, log=True), 1e-9)["m"]["visibility"] == "visible"

@@ -329,3 +329,21 @@ def test_the_digits_chart_spans_its_axes():
     assert svg["digits-ytick-0"]["y1"] == f"{164 - 154 / 17:.1f}" and svg["digits-ytick-4"]["y1"] == "10.0"
     # The rates' axis: ±reach at the box's edges.
     assert svg["rates-ytick-0"]["y1"] == "164.0" and svg["rates-ytick-4"]["y1"] == "10.0"
+
+
+def test_at_the_lock_the_angles_are_scipys_choice():
+    """scipy sets θ3 = 0 at the lock and puts θ1 + θ3 in θ1: through the lock at 5 s, (90°, 90°, 0°)."""
+    got = np.degrees(attitude.angles_of(attitude.orientations(*PRESETS["through"], [5.0])))[0]
+    assert np.allclose(got, [90.0, 90.0, 0.0], atol=1e-9)
+    assert np.allclose(got, scipy_angles(*PRESETS["through"], 5.0)[0], atol=1e-9)
+
+
+def test_a_peak_at_the_start_of_the_run_is_found_there():
+    """The near miss at half the speed (9°/s: closest at 10 s, then not for another 20 s), started
+    1 ms after its closest approach: the rates fall from t = 0, and the peak is at 0 s, never at a
+    time before the run."""
+    omega = (0.0, 0.0, 9.0)
+    start = tuple(scipy_angles(PRESETS["near"][0], omega, 10.001)[0])
+    top, when = attitude.peak(start, omega, TIMES)
+    assert when == 0.0
+    assert top == pytest.approx(attitude.largest(attitude.rates_at(start, omega, [0.0]))[0])

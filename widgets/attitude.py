@@ -53,8 +53,7 @@ def rates(angles, omega_deg) -> np.ndarray:
     wx, wy, wz = np.radians(np.asarray(omega_deg, dtype=float))
     a, b = angles[..., 0], angles[..., 1]
     lock = locked(b)
-    cos_b = np.where(lock, 1.0, np.cos(b))
-    c_dot = (-np.sin(a) * wy + np.cos(a) * wz) / cos_b
+    c_dot = (-np.sin(a) * wy + np.cos(a) * wz) / np.cos(b)  # cos b is never 0 (see integrated)
     out = np.degrees(np.stack([wx - np.sin(b) * c_dot, np.cos(a) * wy + np.sin(a) * wz, c_dot], axis=-1))
     out[lock] = np.nan
     return out

@@ -26,9 +26,8 @@ class Scale(NamedTuple):
     def unit(self, v) -> np.ndarray:
         """Where v lies between lo (0) and hi (1), on this scale."""
         v = np.asarray(v, dtype=float)
-        if self.log:
-            with np.errstate(divide="ignore", invalid="ignore"):
-                return (np.log10(v) - math.log10(self.lo)) / (math.log10(self.hi) - math.log10(self.lo))
+        if self.log:  # of positive values only: the curves are clipped to the axis, a marker checked
+            return (np.log10(v) - math.log10(self.lo)) / (math.log10(self.hi) - math.log10(self.lo))
         return (v - self.lo) / (self.hi - self.lo)
 
 

@@ -93,11 +93,12 @@ def render(s1, s2, s3, w1, w2, w3, t, dt) -> dict:
     svg = time_chart("angles", ANGLE_SCALE, {f"a{n + 1}": degrees[:, n] for n in range(3)}, cut)
     finite = np.abs(angle_rates[np.isfinite(angle_rates)])
     reach = charts.nice_ceiling(max(float(finite.max(initial=0.0)), top, 1.0))
-    svg.update(time_chart("rates", Scale(-reach, reach), {f"a{n + 1}": angle_rates[:, n] for n in range(3)}, {}))
+    rate_scale = Scale(-reach, reach)
+    svg.update(time_chart("rates", rate_scale, {f"a{n + 1}": angle_rates[:, n] for n in range(3)}, {}))
     svg.update(time_chart("quaternion", UNIT_SCALE, {c: q[:, n] for n, c in enumerate("wxyz")}, {}))
     text = {}
     for prefix, scale, values in (("angles", ANGLE_SCALE, (-180, -90, 0, 90, 180)),
-                                  ("rates", Scale(-reach, reach), (-reach, -reach / 2, 0.0, reach / 2, reach)),
+                                  ("rates", rate_scale, (-reach, -reach / 2, 0.0, reach / 2, reach)),
                                   ("quaternion", UNIT_SCALE, (-1.0, -0.5, 0.0, 0.5, 1.0))):
         tick_svg, tick_text = charts.ticks(prefix, "y", scale, values, [f"{v:g}" for v in values])
         x_svg, x_text = time_ticks(prefix)
@@ -122,7 +123,7 @@ def render(s1, s2, s3, w1, w2, w3, t, dt) -> dict:
     text["q-start"] = ", ".join(fmt(v, 2) for v in q[0])
     text["q-end"] = ", ".join(fmt(v, 2) for v in q[-1])
 
-    exact = orientations(start, omega, [DURATION])[0]
+    exact = q[-1]  # TIMES ends at DURATION
     by_angles, by_q = integrated(tuple(start), tuple(omega), float(dt), DURATION)
     text["error-quaternion"] = sci(math.degrees(float(quat.angle_between(by_q, exact)))) + "°"
     text["error-euler"] = sci(math.degrees(float(quat.angle_between(by_angles, exact)))) + "°"

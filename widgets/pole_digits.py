@@ -7,6 +7,8 @@ arcsin's slope 1/√(1 − x²) is 1/sin d there, so the rounding of E13 (ε/2) 
 below about √ε, E13 rounds to 1 and all of d is lost. The atan2 form reads sin d from E11 and E12,
 which keep their relative precision, and stays near ε throughout.
 """
+import functools
+
 import numpy as np
 
 FORMS = ("asin", "atan2")
@@ -31,6 +33,7 @@ def errors(distances, dtype) -> dict:
     return {form: np.max(np.abs((np.pi / 2 - b.astype(float)) - d), axis=1) for form, b in recovered.items()}
 
 
+@functools.lru_cache(maxsize=1)
 def table() -> dict:
-    """{(dtype name, form): errors over DISTANCES}."""
+    """{(dtype name, form): errors over DISTANCES}. The same for every setting: computed once."""
     return {(name, form): e for name, dtype in DTYPES.items() for form, e in errors(DISTANCES, dtype).items()}

@@ -13,9 +13,9 @@ serve: $(SITE) $(NODE) $(PYODIDE)
 build: $(SITE) $(NODE) $(PYODIDE)
 	$(PY) -m mkdocs build --strict
 
-# Both cores; each of Firefox's and WebKit's page tests stay on one worker (xdist_group).
+# Both cores (pytest-xdist), each test sent to the worker that is free.
 test: $(TEST) $(NODE) $(PYODIDE)
-	$(PY) -m pytest -n 2 --dist loadgroup
+	$(PY) -m pytest -n 2
 
 # The unit tests alone, in seconds: no browser, no site build.
 test-unit: $(TEST)

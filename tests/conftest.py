@@ -3,6 +3,7 @@ and a guard that fails any page test on console errors, failed or off-origin req
 import fcntl
 import functools
 import http.server
+import json
 import os
 import re
 import shutil
@@ -107,6 +108,56 @@ def browser_type_launch_args(browser_type_launch_args):
     return args
 
 
+# Reached by a navigation at the end of each test in a shared context, to clear the origin's
+# localStorage: a small file of the site that runs no script.
+STORAGE_PAGE = "/sitemap.xml"
+
+
+@pytest.fixture(scope="session")
+def shared_contexts(browser):
+    """One browser context per set of context options, kept for the worker's whole run: its HTTP
+    cache and the site's boot cache make each later page boot Python warm (see `context`)."""
+    kept = {}
+    yield kept
+    for context in kept.values():
+        context.close()
+
+
+def reset(context, origin: str):
+    """Leave a shared context as a new one would be, but for its caches: no page, route, cookie,
+    permission or localStorage entry of the test before (test_shared_context_page.py checks it)."""
+    for page in context.pages:
+        page.close()
+    context.unroute_all(behavior="ignoreErrors")
+    context.clear_cookies()
+    context.clear_permissions()
+    page = context.new_page()
+    page.goto(origin + STORAGE_PAGE)
+    page.evaluate("() => localStorage.clear()")
+    page.close()
+
+
+def shared(shared_contexts, browser, args: dict):
+    """The worker's shared context for these context options, made on first use."""
+    key = json.dumps(args, sort_keys=True, default=str)
+    if key not in shared_contexts:
+        shared_contexts[key] = browser.new_context(**args)
+    return shared_contexts[key]
+
+
+@pytest.fixture
+def context(request, new_context, shared_contexts, browser, browser_context_args, server):
+    """The test's browser context. A test or module marked `cold` gets a new one, as a reader's first
+    visit does (nothing cached: its boot, its routes of boot files and the boot cache are what it
+    checks); every other test shares one with the tests before it on this worker, reset after each."""
+    if request.node.get_closest_marker("cold"):
+        yield new_context()
+        return
+    context = shared(shared_contexts, browser, browser_context_args)
+    yield context
+    reset(context, server)
+
+
 OFF_ORIGIN = re.compile(r"^(?!http://127\.0\.0\.1[:/])")
 
 
@@ -126,8 +177,8 @@ class Guard:
             self.problems.append(text)
 
 
-@pytest.fixture
-def guard(context, page):
+def watch(context, page) -> Guard:
+    """A guard on everything the page does, and on every request of the context that leaves 127.0.0.1."""
     g = Guard()
 
     def refuse(r):
@@ -141,8 +192,38 @@ def guard(context, page):
     page.on("pageerror", lambda e: g.note(f"page error: {e}"))
     page.on("requestfailed", lambda r: g.note(f"request failed: {r.url} {r.failure}"))
     page.on("response", lambda r: r.status >= 400 and g.note(f"HTTP {r.status}: {r.url}"))
+    return g
+
+
+@pytest.fixture
+def guard(context, page):
+    g = watch(context, page)
     yield g
     assert not g.problems, "\n".join(g.problems)
+
+
+@pytest.fixture(scope="module")
+def visit(shared_contexts, browser, browser_context_args, server):
+    """For a module's fixture that reads pages once for several tests: visit(paths, read) opens each
+    path in the worker's shared context (guarded as a test's page is), waits for its widgets to go
+    live and returns {path: read(page)}. Only for reading: the tests then share what was read."""
+    def run(paths, read):
+        context = shared(shared_contexts, browser, browser_context_args)
+        page = context.new_page()
+        g = watch(context, page)
+        try:
+            out = {}
+            for path in paths:
+                page.goto(server + path)
+                wait_state(page, "ready")
+                out[path] = read(page)
+                # Leaving while a font the reading made visible still loads would abort it (a failed request).
+                page.evaluate("() => document.fonts.ready.then(() => true)")
+        finally:
+            reset(context, server)
+        assert not g.problems, "\n".join(g.problems)
+        return out
+    return run
 
 
 @pytest.fixture

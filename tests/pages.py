@@ -9,6 +9,11 @@ from widgets import api
 
 ARTICLE = PAGES["article"]
 
+# An element visible as Playwright's is_visible() judges it (its injected script's computeBox): shown
+# by checkVisibility(), visibility `visible`, a box that is not empty. For reads of many elements in one call.
+VISIBLE = """const visible = e => { const b = e.getBoundingClientRect();
+  return e.checkVisibility() && getComputedStyle(e).visibility === 'visible' && b.width > 0 && b.height > 0; };"""
+
 # Everything the runtime may rewrite (cells, live text, chosen messages, SVG and other
 # attributes, each key with every element that shows it), and the sliders' and fields' values.
 READ = """root => {

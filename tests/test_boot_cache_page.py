@@ -8,7 +8,7 @@ import pytest
 from tests.conftest import unzstd, wait_state
 from tests.pages import ARTICLE, expected_matrices, matrices, snapshot_judgement
 
-pytestmark = pytest.mark.page
+pytestmark = [pytest.mark.page, pytest.mark.cold]
 START = {"order": "xyz", "frame": "intrinsic", "a1": 30.0, "a2": 90.0, "a3": 20.0}
 # Every file the worker keeps; the snapshot only when the link was judged fast enough for it.
 KEPT = ["pyodide.asm.wasm.zst", "pyodide.asm.js.zst", "python_stdlib-site.zip.zst", "numpy-files.zst",

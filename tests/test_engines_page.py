@@ -89,8 +89,10 @@ FIELD = """([id, name]) => { const f = document.getElementById(id).querySelector
           invalid: f.getAttribute('aria-invalid'), message: m.hidden ? null : m.textContent}; }"""
 
 
-# Each engine's tests stay on one xdist worker (`--dist loadgroup`), which launches it once.
-@pytest.fixture(scope="module", params=[pytest.param(e, marks=pytest.mark.xdist_group(e)) for e in ("firefox", "webkit")])
+# A new browser for each test: the tests of an engine then spread over both xdist workers, and a
+# browser that crashes (WebKitGTK's web process once did, twenty page boots into a session) fails
+# only the test it crashed in.
+@pytest.fixture(params=("firefox", "webkit"))
 def engine(request, built):
     site = WatchedSite(built[0], probe=request.param == "webkit")
     browser = launch(request.param)

@@ -8,7 +8,7 @@ import zstandard
 from tests.conftest import unzstd, wait_state
 from tests.pages import ARTICLE, engine, engine_said, expected_matrices, matrices, settle, snapshot_judgement
 
-pytestmark = pytest.mark.page
+pytestmark = [pytest.mark.page, pytest.mark.cold]
 START = {"order": "xyz", "frame": "intrinsic", "a1": 30.0, "a2": 90.0, "a3": 20.0}
 # Files with no stand-in: each missing stops the boot.
 ESSENTIAL = ["pyodide.js", "pyodide-lock.json", "widgets.zip", "worker.js", "boot.js"]

@@ -9,7 +9,7 @@ from tests.conftest import wait_state
 from tests.pages import ARTICLE, rendered_text
 from tests.site_map import ADDRESSES, PAGES as SITE
 
-pytestmark = pytest.mark.page
+pytestmark = [pytest.mark.page, pytest.mark.cold]
 PAGES = ADDRESSES
 
 

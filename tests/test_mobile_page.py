@@ -1,51 +1,64 @@
 """On a 375 px wide phone every widget fits: no horizontal page scroll, controls reachable and
 large enough to touch, a stepper's buttons on one row."""
+from urllib.parse import urlparse
+
 import pytest
 
 from tests.conftest import ROOT
-from tests.pages import ARTICLE, each_widget_page, show_every_block
+from tests.pages import ARTICLE, VISIBLE, show_every_block
+from tests.site_map import PAGES, WIDGET_PAGES
 
 pytestmark = pytest.mark.page
 WIDTH = 375
 TARGET = 24  # px, WCAG 2.5.8's minimum touch target
 
 
-@pytest.fixture
+@pytest.fixture(scope="module")  # module-wide: the tests that share one visit (`seen`) use it too
 def browser_context_args(browser_context_args):
     return {**browser_context_args, "viewport": {"width": WIDTH, "height": 812}, "device_scale_factor": 1}
 
 
-@pytest.mark.parametrize("lang", ARTICLE)
-def test_every_widget_fits_a_375px_screen(site, page, lang):
-    for where in each_widget_page(site, lang):
+# Each widget's box and each of its visible controls' boxes, and the page's scroll width.
+BOXES = """() => { """ + VISIBLE + """
+  const box = e => { const b = e.getBoundingClientRect(); return {x: b.x, width: b.width, height: b.height}; };
+  return {scrollWidth: document.documentElement.scrollWidth,
+    widgets: [...document.querySelectorAll('[data-widget]')].map(w => ({name: w.dataset.widget, box: box(w),
+      controls: [...w.querySelectorAll('input, select, button')].filter(visible).map(c => ({html: c.outerHTML.slice(0, 70), box: box(c)}))}))};
+}"""
+
+
+@pytest.fixture(scope="module", params=list(ARTICLE))
+def seen(request, visit):
+    """(lang, each page with widgets as laid out at 375 px, every block shown): each such page is
+    visited once, for the two tests below; a full-page screenshot of each is kept in test-results/."""
+    lang = request.param
+
+    def read(page):
         show_every_block(page)  # an overflowing block would otherwise be clipped, not measured
-        assert page.evaluate("() => document.documentElement.scrollWidth") <= WIDTH, where
-        widgets = page.locator("[data-widget]")
-        for i in range(widgets.count()):
-            widget = widgets.nth(i)
-            widget.scroll_into_view_if_needed()
-            box = widget.bounding_box()
-            assert box["x"] >= 0 and box["x"] + box["width"] <= WIDTH + 0.5, widget.get_attribute("data-widget")
-            for control in widget.locator("input, select, button:visible").all():
-                if control.is_visible():
-                    c = control.bounding_box()
-                    assert c["x"] >= 0 and c["x"] + c["width"] <= WIDTH + 0.5
+        where = next(w for w in WIDGET_PAGES if urlparse(page.url).path == PAGES[w][lang])
         shot = ROOT / "test-results" / f"mobile-{where}-{lang}.png"
         shot.parent.mkdir(exist_ok=True)
-        png = page.screenshot(path=str(shot), full_page=True)
-        assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 50_000
+        return {"where": where, **page.evaluate(BOXES), "png": page.screenshot(path=str(shot), full_page=True)}
+
+    return lang, list(visit([PAGES[where][lang] for where in WIDGET_PAGES], read).values())
 
 
-@pytest.mark.parametrize("lang", ARTICLE)
-def test_every_widget_control_is_large_enough_to_touch(site, page, lang):
-    small = []
-    for where in each_widget_page(site, lang):
-        show_every_block(page)
-        for control in page.locator(".gl-widget input, .gl-widget select, .gl-widget button").all():
-            if control.is_visible():
-                box = control.bounding_box()
-                if box["height"] < TARGET or box["width"] < TARGET:
-                    small.append((where, control.evaluate("el => el.outerHTML.slice(0, 70)"), box["width"], box["height"]))
+def test_every_widget_fits_a_375px_screen(seen):
+    for shown in seen[1]:
+        assert shown["scrollWidth"] <= WIDTH, shown["where"]
+        for widget in shown["widgets"]:
+            box = widget["box"]
+            assert box["x"] >= 0 and box["x"] + box["width"] <= WIDTH + 0.5, widget["name"]
+            for control in widget["controls"]:
+                c = control["box"]
+                assert c["x"] >= 0 and c["x"] + c["width"] <= WIDTH + 0.5, control["html"]
+        assert shown["png"][:8] == b"\x89PNG\r\n\x1a\n" and len(shown["png"]) > 50_000
+
+
+def test_every_widget_control_is_large_enough_to_touch(seen):
+    small = [(shown["where"], control["html"], control["box"]["width"], control["box"]["height"])
+             for shown in seen[1] for widget in shown["widgets"] for control in widget["controls"]
+             if control["box"]["height"] < TARGET or control["box"]["width"] < TARGET]
     assert small == [], small[:5]
 
 

@@ -3,29 +3,42 @@ the live controls and closed Python disclosures are not, a widget may break acro
 of leaving a hole, and the dark palette's pale colours give way to the light ones on paper."""
 import pytest
 
-from tests.pages import ARTICLE, each_widget_page
+from tests.pages import ARTICLE, VISIBLE, each_widget_page
 
 pytestmark = pytest.mark.page
+
+
+# What print media shows of a page, read in one call: its controls, the widgets' status lines and
+# hints, the figures, matrices and captions (which are visible), and how each box may break across
+# printed pages.
+PRINTED = """() => { """ + VISIBLE + """
+  const all = css => [...document.querySelectorAll(css)];
+  const controls = all('.md-content input, .md-content select, .md-content button');
+  return {
+    controls: controls.length,
+    shown: controls.filter(visible).map(el => el.outerHTML.slice(0, 80)),
+    texts: all(".gl-widget [data-role='status'], .gl-widget .gl-hint").filter(visible).map(el => el.textContent),
+    kept: Object.fromEntries(['svg:is(.gl-figure, .gl-chart)', '[data-matrix]', '.gl-widget figcaption'].map(
+      kind => [kind, all(`.md-content ${kind}`).map(visible)])),
+    split: all('.gl-widget, .gl-widget figure.gl-stepper').map(el => getComputedStyle(el).breakInside),
+    whole: all('svg.gl-figure, svg.gl-chart, .gl-matrix-box').map(el => getComputedStyle(el).breakInside),
+  };
+}"""
 
 
 @pytest.mark.parametrize("lang", ARTICLE)
 def test_print_shows_figures_and_matrices_but_no_controls(site, page, lang):
     page.emulate_media(media="print")
     for where in each_widget_page(site, lang):
-        controls = page.locator(".md-content input, .md-content select, .md-content button")
-        assert controls.count() > (50 if where == "article" else 5), where
-        shown = [c.evaluate("el => el.outerHTML.slice(0, 80)") for c in controls.all() if c.is_visible()]
-        assert shown == [], shown[:5]
-        for text in page.locator(".gl-widget [data-role='status'], .gl-widget .gl-hint").all():
-            assert not text.is_visible(), text.text_content()
-        for kind in ("svg:is(.gl-figure, .gl-chart)", "[data-matrix]", ".gl-widget figcaption"):
-            items = page.locator(f".md-content {kind}")
-            assert items.count() > 0 and all(i.is_visible() for i in items.all()), kind
+        printed = page.evaluate(PRINTED)
+        assert printed["controls"] > (50 if where == "article" else 5), where
+        assert printed["shown"] == [], printed["shown"][:5]
+        assert printed["texts"] == [], printed["texts"]
+        for kind, visible in printed["kept"].items():
+            assert visible and all(visible), (where, kind)
         # Whole widgets may split between pages; only a figure or a matrix is kept in one piece.
-        for box in page.locator(".gl-widget, .gl-widget figure.gl-stepper").all():
-            assert box.evaluate("el => getComputedStyle(el).breakInside") == "auto"
-        for piece in page.locator("svg.gl-figure, svg.gl-chart, .gl-matrix-box").all():
-            assert piece.evaluate("el => getComputedStyle(el).breakInside") == "avoid"
+        assert printed["split"] and set(printed["split"]) == {"auto"}, where
+        assert printed["whole"] and set(printed["whole"]) == {"avoid"}, where
 
 
 # The widgets' colours, as custom properties on the body (where Material's palette sets its scheme).

@@ -5,7 +5,8 @@ Chrome style and lay out that part there and then, one widget after another. Nor
 screen move while the page loads."""
 import pytest
 
-from tests.pages import ARTICLE, each_widget_page
+from tests.pages import ARTICLE
+from tests.site_map import PAGES, WIDGET_PAGES
 
 pytestmark = pytest.mark.page
 
@@ -28,23 +29,33 @@ SKIPPED_PARTS = """() => [...document.querySelectorAll('[data-widget]')].map(w =
   [w.dataset.widget, [...w.querySelectorAll('*')].filter(e => getComputedStyle(e).contentVisibility === 'auto').length])"""
 
 
-@pytest.mark.parametrize("lang", ARTICLE)
-def test_no_form_field_is_inside_a_part_that_content_visibility_skips(site, page, lang):
-    fields = [f for _ in each_widget_page(site, lang) for f in page.evaluate(FIELDS)]
+# The article's own blocks around the widgets that are skipped while off screen.
+BLOCKS = """() => [...document.querySelectorAll('.md-content__inner > :not(.gl-widget, .gl-engine)')]
+  .filter(b => getComputedStyle(b).contentVisibility === 'auto').length"""
+
+
+@pytest.fixture(scope="module", params=list(ARTICLE))
+def seen(request, visit):
+    """(lang, {page: its fields, skipped parts and skipped blocks} once its widgets are live): each
+    page with widgets visited once, for the two tests below."""
+    lang = request.param
+    read = lambda page: {"fields": page.evaluate(FIELDS), "parts": page.evaluate(SKIPPED_PARTS), "blocks": page.evaluate(BLOCKS)}
+    return lang, visit([PAGES[where][lang] for where in WIDGET_PAGES], read)
+
+
+def test_no_form_field_is_inside_a_part_that_content_visibility_skips(seen):
+    fields = [f for shown in seen[1].values() for f in shown["fields"]]
     assert len(fields) >= 70, fields  # every widget's sliders, number fields and selects
     assert [f for f in fields if f["skipped"]] == []
 
 
-@pytest.mark.parametrize("lang", ARTICLE)
-def test_each_widget_still_skips_its_figures_and_readouts_off_screen(site, page, lang):
-    parts = [part for _ in each_widget_page(site, lang) for part in page.evaluate(SKIPPED_PARTS)]
+def test_each_widget_still_skips_its_figures_and_readouts_off_screen(seen):
+    lang, read = seen
+    parts = [part for shown in read.values() for part in shown["parts"]]
     assert len(parts) == 19  # every widget of every page
     assert [name for name, skipped in parts if skipped == 0] == []
     # And the article's own blocks around them are skipped too (the article is the longest page).
-    site.open(ARTICLE[lang])
-    blocks = page.evaluate("""() => [...document.querySelectorAll('.md-content__inner > :not(.gl-widget, .gl-engine)')]
-      .filter(b => getComputedStyle(b).contentVisibility === 'auto').length""")
-    assert blocks >= 90
+    assert read[ARTICLE[lang]]["blocks"] >= 90
 
 
 @pytest.mark.parametrize("lang", ARTICLE)

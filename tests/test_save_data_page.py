@@ -6,7 +6,7 @@ import pytest
 from tests.conftest import wait_state
 from tests.pages import ARTICLE, engine_said, expected_matrices, matrices, settle
 
-pytestmark = pytest.mark.page
+pytestmark = [pytest.mark.page, pytest.mark.cold]
 START = {"order": "xyz", "frame": "intrinsic", "a1": 30.0, "a2": 90.0, "a3": 20.0}
 CONNECTION = "Object.defineProperty(Navigator.prototype, 'connection', { get: () => ({ saveData: %s }) });"
 # Every state of the first frame explorer, with what the page's status says, in order.

@@ -12,7 +12,7 @@ from tests.conftest import wait_state
 from tests.pages import ARTICLE, matrices, messages, read, settle
 from widgets.rotations import SEQUENCES
 
-pytestmark = pytest.mark.page
+pytestmark = [pytest.mark.page, pytest.mark.cold]
 LANGS = ("zh", "en")
 ID = "frame-explorer-1"  # the article's only frame-explorer, named by its rank
 WIDGET = f"#{ID}"

@@ -50,6 +50,7 @@ def test_a_text_only_page_starts_no_python(site, page):
     assert not [u for u in requested if "/assets/pyodide/" in u or "worker.js" in u]
 
 
+@pytest.mark.cold  # numpy must come over the network, not from a boot cache kept by a test before
 @pytest.mark.parametrize("lang", ARTICLE)
 def test_a_missing_numpy_gives_a_translated_error_keeps_the_numbers_and_retry_recovers(site, page, guard, lang):
     guard.allow(r"numpy-.*\.whl")

@@ -5,7 +5,8 @@ import re
 
 import pytest
 
-from tests.pages import ARTICLE, each_widget_page, show_every_block
+from tests.pages import ARTICLE, VISIBLE, show_every_block
+from tests.site_map import PAGES, WIDGET_PAGES
 
 pytestmark = pytest.mark.page
 HINT = {"zh": "方向键", "en": "arrow keys"}
@@ -54,12 +55,31 @@ BRACKETS = """() => [...document.querySelectorAll('[data-matrix]')].map(table =>
     })"""
 
 
-@pytest.mark.parametrize("lang", ["zh", "en"])
-def test_every_matrix_is_drawn_between_brackets_not_bars(site, page, lang):
-    found = []
-    for _ in each_widget_page(site, lang):
-        show_every_block(page)
-        found += page.evaluate(BRACKETS)
+CAPTIONS = """() => [...document.querySelectorAll('[data-matrix]')].map(m =>
+  m.closest('figure').querySelector('figcaption').innerText.replace(/\\s+/g, ' ').trim())"""
+HINTS = """() => { """ + VISIBLE + """
+  return [...document.querySelectorAll(".gl-hint [id$='-hint']")].map(e => [visible(e), e.innerText]); }"""
+
+
+def seen_on(page) -> dict:
+    """What three of the tests read of one page's widgets, every block laid out."""
+    show_every_block(page)
+    return {"brackets": page.evaluate(BRACKETS),
+            "keys": page.evaluate("() => [...document.querySelectorAll('[data-matrix]')].map(m => m.dataset.matrix)"),
+            "captions": page.evaluate(CAPTIONS), "names": accessible(page, "[data-matrix]"),
+            "views": accessible(page, '[data-role="orbit"]'), "hints": page.evaluate(HINTS)}
+
+
+@pytest.fixture(scope="module", params=["zh", "en"])
+def seen(request, visit):
+    """(lang, what each page with widgets shows in it): every such page is visited once, for the three tests below."""
+    lang = request.param
+    read = visit([PAGES[where][lang] for where in WIDGET_PAGES], seen_on)
+    return lang, {kind: [x for page in read.values() for x in page[kind]] for kind in next(iter(read.values()))}
+
+
+def test_every_matrix_is_drawn_between_brackets_not_bars(seen):
+    found = seen[1]["brackets"]
     assert len(found) >= 20
     for m in found:
         top, left, bottom, right = m["open"]
@@ -86,15 +106,10 @@ def test_captions_are_set_in_katex_fonts_italic_letters_upright_digits(site, pag
     assert style == "normal"  # KaTeX_Math's own italic, never a slanted roman
 
 
-@pytest.mark.parametrize("lang", ["zh", "en"])
-def test_every_matrix_is_named_by_its_caption_in_the_page_language(site, page, lang):
-    keys, captions, names = [], [], []
-    for _ in each_widget_page(site, lang):
-        show_every_block(page)
-        keys += page.evaluate("() => [...document.querySelectorAll('[data-matrix]')].map(m => m.dataset.matrix)")
-        captions += page.evaluate("""() => [...document.querySelectorAll('[data-matrix]')].map(m =>
-          m.closest('figure').querySelector('figcaption').innerText.replace(/\\s+/g, ' ').trim())""")
-        names += [re.sub(r"\s+", " ", n["name"]).strip() for n in accessible(page, "[data-matrix]")]
+def test_every_matrix_is_named_by_its_caption_in_the_page_language(seen):
+    lang, read = seen
+    keys, captions = read["keys"], read["captions"]
+    names = [re.sub(r"\s+", " ", n["name"]).strip() for n in read["names"]]
     assert len(keys) >= 20
     assert names == captions
     for name in names:
@@ -104,18 +119,11 @@ def test_every_matrix_is_named_by_its_caption_in_the_page_language(site, page, l
     assert bool(worded) == (lang == "zh")  # captions with words speak the page's language
 
 
-@pytest.mark.parametrize("lang", ["zh", "en"])
-def test_every_3d_view_says_the_arrow_keys_turn_it(site, page, lang):
-    views = hints = 0
-    for _ in each_widget_page(site, lang):
-        show_every_block(page)
-        for view in accessible(page, '[data-role="orbit"]'):
-            assert view["role"] == "image" and view["name"], view
-            assert HINT[lang] in view["description"], view
-            views += 1
-        shown = page.locator(".gl-hint [id$='-hint']")
-        for k in range(shown.count()):
-            assert shown.nth(k).is_visible() and HINT[lang] in shown.nth(k).inner_text()
-            hints += 1
-    assert views > 10 and hints >= 10
-
+def test_every_3d_view_says_the_arrow_keys_turn_it(seen):
+    lang, read = seen
+    for view in read["views"]:
+        assert view["role"] == "image" and view["name"], view
+        assert HINT[lang] in view["description"], view
+    for visible, text in read["hints"]:
+        assert visible and HINT[lang] in text
+    assert len(read["views"]) > 10 and len(read["hints"]) >= 10

@@ -17,7 +17,11 @@ from tests.pages import messages
 from tests.site_map import PAGES, WIDGET_PAGES, page_of
 from tests.watched_site import WatchedSite
 
-pytestmark = [pytest.mark.page, pytest.mark.engines]
+# WebKitGTK's web process crashed once in CI, twenty page boots into one browser's session ("session
+# deleted because of page crash or hang", the script call then unreadable). A test that meets a
+# crashed browser runs once more, in a new one (pytest-rerunfailures); any other failure fails at once.
+CRASHED = ["InvalidSessionIdException", "page crash", "Could not parse script result"]
+pytestmark = [pytest.mark.page, pytest.mark.engines, pytest.mark.flaky(reruns=1, only_rerun=CRASHED)]
 LANGS = ("zh", "en")
 TEXT_PAGES = ("index", "no-escape")  # pages with no widget
 LIVE_S = 120  # a cold boot in WebKitGTK on a loaded machine

@@ -93,9 +93,8 @@ FIELD = """([id, name]) => { const f = document.getElementById(id).querySelector
           invalid: f.getAttribute('aria-invalid'), message: m.hidden ? null : m.textContent}; }"""
 
 
-# A new browser for each test: the tests of an engine then spread over both xdist workers, and a
-# browser that crashes (WebKitGTK's web process once did, twenty page boots into a session) fails
-# only the test it crashed in.
+# A new browser for each test: an engine's tests spread over both xdist workers, and a crash (above)
+# fails only the test it happened in.
 @pytest.fixture(params=("firefox", "webkit"))
 def engine(request, built):
     site = WatchedSite(built[0], probe=request.param == "webkit")

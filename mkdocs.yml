@@ -83,7 +83,7 @@ plugins:
 hooks:
   - hooks/widget_shortcodes.py
   - hooks/moved_anchors.py
-  - hooks/katex_prerender.py
+  - hooks/math_prerender.py
   - hooks/table_wrap.py
   - hooks/vendor_assets.py
   - hooks/search_index.py
@@ -106,7 +106,8 @@ markdown_extensions:
   - pymdownx.superfences
 
 extra_css:
-  - assets/katex/katex.min.css
+  - assets/math/temml.css
+  - assets/stylesheets/math.css
   - assets/widgets/widgets.css
   - assets/stylesheets/rendering.css
 

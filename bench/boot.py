@@ -29,7 +29,7 @@ from playwright.sync_api import sync_playwright
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
-from tests.budgets import budget, weigh  # noqa: E402
+from tests.budgets import ELEMENTS, HTML_BYTES, weigh  # noqa: E402
 from tests.conftest import CHROMIUM_FLAGS, build_site  # noqa: E402
 from tests.site_map import ORDER, PAGES, WIDGET_PAGES  # noqa: E402
 
@@ -446,7 +446,7 @@ def report_pages(rows, args):
             (size, elements), = rows[(("weight", path), name)]
             longest = statistics.median(rows[(("longest", path), name)])
             blocking = statistics.median(rows[(("blocking", path), name)])
-            most_bytes, most_elements = budget(name)
+            most_bytes, most_elements = HTML_BYTES, ELEMENTS
             print(f"{path:22} {size / 1e3:7.0f} ({most_bytes / 1e3:3.0f}){mark(size, most_bytes):5}"
                   f" {elements:7,} ({most_elements:,}){mark(elements, most_elements):5}"
                   f" {longest:8.1f} ({LONGEST_TASK_MS}){mark(longest, LONGEST_TASK_MS):5}"

@@ -3,7 +3,7 @@
 Scripts, workers, fonts, images and connections come from 'self' only. Material for MkDocs
 writes three small inline scripts (scope, palette, tab restore) before its bundle can run;
 each is allowed by its sha256, computed per page since their text varies with the page depth.
-Styles need 'unsafe-inline' for KaTeX's inline style attributes; no script does.
+Styles need 'unsafe-inline' for Temml's inline style attributes (matrix cell padding); no script does.
 """
 import base64
 import hashlib

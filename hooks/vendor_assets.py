@@ -1,4 +1,4 @@
-"""Copy the vendored runtime into the built site: Pyodide + numpy, KaTeX's CSS and fonts,
+"""Copy the vendored runtime into the built site: Pyodide + numpy, Temml's CSS and the math fonts,
 the widgets package as a zip, zstd's decoder, and the licences that travel with them.
 
 A missing file or a numpy wheel whose sha256 differs from Pyodide's lockfile fails the build.
@@ -18,9 +18,11 @@ from pathlib import Path
 import zstandard
 from mkdocs.exceptions import PluginError
 
+from hooks import math_font
+
 ROOT = Path(__file__).resolve().parent.parent
 PYODIDE = ROOT / "vendor" / "pyodide"
-KATEX = ROOT / "node_modules" / "katex"
+TEMML = ROOT / "node_modules" / "temml"
 CORE = ("pyodide.js", "pyodide.asm.js", "pyodide.asm.wasm", "python_stdlib.zip")
 # Made by scripts/make_boot_assets.mjs; the worker uses each only if its hash is in boot.json,
 # and otherwise the upstream file (CORE) or, for the last two, none.
@@ -76,6 +78,20 @@ def write_widgets_zip(dest: Path):
             z.writestr(info, src.read_bytes())
 
 
+def write_math_assets(math: Path):
+    """Temml's stylesheet and its one font (script capitals), the subset math font, the caption
+    italic, and their licences."""
+    math.mkdir(parents=True, exist_ok=True)
+    shutil.copy2(require(TEMML / "dist" / "Temml-Local.css"), math / "temml.css")
+    shutil.copy2(require(TEMML / "dist" / "Temml.woff2"), math / "Temml.woff2")
+    shutil.copy2(require(TEMML / "LICENSE"), math / "temml-LICENSE.txt")
+    math_font.write_math_font(require(math_font.MATH_FONT), math / "stix-two-math.woff2")
+    for name, source in math_font.TEXT_ITALIC.items():
+        shutil.copy2(require(source), math / name)
+    for family in ("stix-two-math", "stix-two-text"):
+        shutil.copy2(require(math_font.FONTSOURCE / family / "LICENSE"), math / f"{family}-LICENSE.txt")
+
+
 def on_config(config):
     global _site_root
     # mkdocs-static-i18n rebuilds each further language into a subfolder: vendor once, at the root.
@@ -97,9 +113,5 @@ def on_post_build(config):
     (pyodide / "boot.json").write_text(json.dumps(digests), encoding="utf-8")
     shutil.copy2(ROOT / "licenses" / "pyodide-MPL-2.0.txt", pyodide / "LICENSE.txt")
     shutil.copy2(require(ROOT / "node_modules" / "zstddec" / "LICENSE"), pyodide / "zstd-decoder-LICENSE.txt")
-    katex = assets / "katex"
-    shutil.copytree(require(KATEX / "dist" / "katex.min.css").parent / "fonts", katex / "fonts",
-                    dirs_exist_ok=True)
-    shutil.copy2(KATEX / "dist" / "katex.min.css", katex / "katex.min.css")
-    shutil.copy2(require(KATEX / "LICENSE"), katex / "LICENSE.txt")
+    write_math_assets(assets / "math")
     write_widgets_zip(assets / "widgets" / "widgets.zip")

@@ -4,16 +4,8 @@ what a first visit downloads and parses. `make bench` and tests/test_page_budget
 import html.parser
 from pathlib import Path
 
+# Every page's, the article's too, now that each formula is written once (as MathML).
 HTML_BYTES, ELEMENTS = 400_000, 8_000
-# The article is the note's one page, and KaTeX writes each of its formulas twice (HTML and
-# MathML): until its math is written once it has a ceiling of its own, a little above its size
-# once the companion pages took section 0.4 (827 kB and 17,659 elements in Chinese, with the
-# unseen copies that hold its steppers' lines at their tallest), so that it cannot grow unseen.
-ARTICLE_HTML_BYTES, ARTICLE_ELEMENTS = 850_000, 18_000
-
-
-def budget(name: str) -> tuple[int, int]:
-    return (ARTICLE_HTML_BYTES, ARTICLE_ELEMENTS) if name == "article" else (HTML_BYTES, ELEMENTS)
 
 
 class _Counter(html.parser.HTMLParser):

@@ -5,8 +5,9 @@ only the standard protocols: Firefox ESR WebDriver BiDi (no geckodriver needed, 
 directly over its websocket), WebKitGTK classic WebDriver (Debian's WebKitWebDriver, through
 Selenium, its MiniBrowser under Xvfb). Each engine offers the same calls: `goto`, `call` (a
 JS function's JSON result), `keys` (real key presses into an element), `click` (the mouse) and
-`errors`, beside `close`.
+`errors`, beside `close`; `resize` and `screenshot` serve bench/math_screenshots.py.
 """
+import base64
 import json
 import os
 import re
@@ -119,6 +120,17 @@ class Firefox:
             raise RuntimeError(result["exceptionDetails"]["text"])
         return json.loads(result["result"]["value"])
 
+    def resize(self, width: int, height: int):
+        self.command("browsingContext.setViewport", context=self.context, viewport={"width": width, "height": height})
+
+    def screenshot(self, css: str) -> bytes:
+        """A PNG of the first element `css` selects, scrolled into view."""
+        node = self.command("script.evaluate", expression=f"document.querySelector({json.dumps(css)})",
+                            awaitPromise=False, target={"context": self.context})["result"]
+        shot = self.command("browsingContext.captureScreenshot", context=self.context,
+                            origin="document", clip={"type": "element", "element": {"sharedId": node["sharedId"]}})
+        return base64.b64decode(shot["data"])
+
     def _focus(self, css: str):
         assert self.call("s => { const e = document.querySelector(s); e.scrollIntoView({block: 'center', behavior: 'instant'}); e.focus(); return document.activeElement === e; }", css), css
 
@@ -214,6 +226,13 @@ class WebKit:
 
     def goto(self, url: str):
         self.driver.get(url)
+
+    def resize(self, width: int, height: int):
+        self.driver.set_window_size(width, height)
+
+    def screenshot(self, css: str) -> bytes:
+        from selenium.webdriver.common.by import By
+        return self.driver.find_element(By.CSS_SELECTOR, css).screenshot_as_png
 
     def call(self, source: str, *args):
         script = f"const done = arguments[arguments.length - 1]; ({_function(source)})(...[...arguments].slice(0, -1)).then(done, e => done(JSON.stringify({{'__error': String(e)}})));"

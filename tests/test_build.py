@@ -52,8 +52,8 @@ def test_vendored_runtime_is_in_the_site_and_the_wheel_matches_the_lockfile(buil
     assert hashlib.sha256((pyodide / numpy["file_name"]).read_bytes()).hexdigest() == numpy["sha256"]
     for name in ("pyodide.js", "pyodide.asm.js", "pyodide.asm.wasm", "python_stdlib.zip", "LICENSE.txt"):
         assert (pyodide / name).stat().st_size > 0
-    assert (site / "assets" / "katex" / "LICENSE.txt").exists()
-    assert list((site / "assets" / "katex" / "fonts").glob("*.woff2"))
+    assert (site / "assets" / "math" / "temml-LICENSE.txt").exists()
+    assert (site / "assets" / "math" / "stix-two-math.woff2").stat().st_size > 0
 
 
 def test_the_snapshot_file_leaves_out_exactly_its_all_zero_pages(built):
@@ -216,13 +216,14 @@ def test_math_is_typeset_into_the_html(built):
     site, _ = built
     for path in ("article/index.html", "en/article/index.html"):
         html = (site / path).read_text(encoding="utf-8")
-        assert html.count('class="katex-display"') >= 10
-        assert "katex-error" not in html
+        assert html.count('<math display="block"') >= 10
+        assert "<merror" not in html and "temml-error" not in html
+        assert "katex" not in html  # each formula written once, as MathML
         assert not re.search(r'class="arithmatex">\\[(\[]', html)
 
 
 # MathML elements whose children are a fixed number of arguments; Firefox logs a console error
-# for any other count (KaTeX writes \\sigma_{\\min} as <msub> with three: \\mathrm{min} instead).
+# for any other count (KaTeX wrote \\sigma_{\\min} as <msub> with three: \\mathrm{min} instead).
 MATHML_ARITY = {"msub": 2, "msup": 2, "msubsup": 3, "mfrac": 2, "mover": 2, "munder": 2, "munderover": 3,
                 "mroot": 2}
 
@@ -271,7 +272,7 @@ def test_scripts_and_stylesheets_carry_the_integrity_of_the_file_served(built, p
     page = site / path
     tags = re.findall(r'<(?:script|link rel="stylesheet")[^>]*?(?:src|href)="([^"]+)" integrity="([^"]+)"',
                       page.read_text(encoding="utf-8"))
-    assert len(tags) >= 5  # Material's bundle and styles, KaTeX's CSS, the widget runtime and CSS
+    assert len(tags) >= 5  # Material's bundle and styles, the math CSS, the widget runtime and CSS
     for url, sri in tags:
         body = (page.parent / url).resolve().read_bytes()
         assert sri == "sha384-" + base64.b64encode(hashlib.sha384(body).digest()).decode(), url

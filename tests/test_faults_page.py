@@ -158,7 +158,7 @@ def test_without_javascript_the_article_math_and_numbers_are_readable(browser, s
     context = browser.new_context(java_script_enabled=False)
     page = context.new_page()
     page.goto(server + ARTICLE[lang])
-    assert page.locator(".katex-display").count() >= 10 and page.locator(".katex-error").count() == 0
+    assert page.locator('math[display="block"]').count() >= 10 and page.locator("merror, .temml-error").count() == 0
     widgets = page.locator("[data-widget]")
     assert widgets.count() >= 1
     for i in range(widgets.count()):

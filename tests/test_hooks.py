@@ -13,8 +13,8 @@ from types import SimpleNamespace
 import pytest
 from mkdocs.exceptions import PluginError
 
-from hooks import (csp, katex_prerender, language_links, material_a11y, palette_switch, table_wrap, vendor_assets,
-                   widget_shortcodes)
+from hooks import (csp, language_links, material_a11y, math_prerender, palette_switch, table_wrap,
+                   vendor_assets, widget_shortcodes)
 from hooks.strings import STRINGS
 from tests.conftest import ROOT
 from widgets import api
@@ -187,44 +187,54 @@ def test_a_missing_wheel_fails_naming_the_file(vendor_copy, lockfile):
 def test_math_is_typeset_at_build_time():
     html = ('<p><span class="arithmatex">\\(R_x(\\theta) &lt; 1\\)</span></p>'
             '<div class="arithmatex">\\[E = R_z R_y R_x\\]</div>')
-    out = katex_prerender.on_page_content(html, page(), None, None)
-    assert out.count('class="katex"') == 2 and out.count('class="katex-display"') == 1
-    assert "\\(" not in out and "\\[" not in out and "katex-error" not in out
-    assert "<annotation encoding=\"application/x-tex\">R_x(\\theta) &lt; 1</annotation>" in out
+    out = math_prerender.on_page_content(html, page(), None, None)
+    assert out.count("<math") == 2 and out.count('<math display="block"') == 1
+    assert "\\(" not in out and "\\[" not in out and "merror" not in out
+    # R_x(θ) < 1, element by element; no TeX annotation (the formula is written once).
+    assert ('<msub><mi>R</mi><mi>x</mi></msub><mrow><mo fence="true" form="prefix" stretchy="false">(</mo>'
+            '<mi>θ</mi><mo fence="true" form="postfix" stretchy="false">)</mo></mrow><mo>&lt;</mo><mn>1</mn>') in out
+    assert "annotation" not in out
+
+
+def test_operators_in_scripts_are_set_tight_as_in_tex():
+    out = math_prerender.on_page_content('<span class="arithmatex">\\(M_{k+1} = k+1\\)</span>', page(), None, None)
+    script, baseline = out.split('<mo>=</mo>')
+    assert '<mo lspace="0em" rspace="0em">+</mo>' in script
+    assert "<mo>+</mo>" in baseline and "lspace" not in baseline
 
 
 def test_display_math_is_a_focusable_block_and_inline_math_a_plain_span():
     html = '<span class="arithmatex">\\(a\\)</span><div class="arithmatex">\\[b\\]</div>'
-    out = katex_prerender.on_page_content(html, page(), None, None)
+    out = math_prerender.on_page_content(html, page(), None, None)
     span, div = out.split('<div class="arithmatex"')
-    assert span.startswith('<span class="arithmatex"><span class="katex">') and "katex-display" not in span
+    assert span.startswith('<span class="arithmatex"><math>') and 'display="block"' not in span
     # A wide formula scrolls sideways; tabindex lets the keyboard scroll it too.
-    assert div.startswith(' tabindex="0"><span class="katex-display">') and div.endswith("</div>")
+    assert div.startswith(' tabindex="0"><math display="block"') and div.endswith("</math></div>")
 
 
-# The formulas hold Chinese (\text{...}), and KaTeX writes it back as UTF-8 whatever the locale says.
+# The formulas hold Chinese (\text{...}), and Temml writes it back as UTF-8 whatever the locale says.
 TYPESET_IN_ASCII_LOCALE = """
 from types import SimpleNamespace
-from hooks import katex_prerender
+from hooks import math_prerender
 page = SimpleNamespace(file=SimpleNamespace(src_uri="article.zh.md"))
-print(ascii(katex_prerender.on_page_content('<span class="arithmatex">\\\\(\\\\text{\\u4e07\\u5411\\u9501}\\\\)</span>',
+print(ascii(math_prerender.on_page_content('<span class="arithmatex">\\\\(\\\\text{\\u4e07\\u5411\\u9501}\\\\)</span>',
                                             page, None, None)))
 """
 
 
 def test_math_in_chinese_is_typeset_under_an_ascii_locale_too():
     inline = '<span class="arithmatex">\\(\\text{万向锁}\\)</span>'
-    assert "万向锁</span>" in katex_prerender.on_page_content(inline, page(), None, None)
+    assert "万向锁</mtext>" in math_prerender.on_page_content(inline, page(), None, None)
     env = {**os.environ, "LC_ALL": "C", "PYTHONCOERCECLOCALE": "0", "PYTHONUTF8": "0"}
     run = subprocess.run([sys.executable, "-c", TYPESET_IN_ASCII_LOCALE], cwd=ROOT, env=env, capture_output=True,
                          text=True, encoding="utf-8")
     assert run.returncode == 0, run.stderr
-    assert ascii("万向锁</span>")[1:-1] in run.stdout
+    assert ascii("万向锁</mtext>")[1:-1] in run.stdout
 
 
 def test_bad_tex_fails_the_build_naming_the_formula():
-    with pytest.raises(PluginError, match=r"article\.zh\.md: katex: .*\n  in: \\frac\{1\}"):
-        katex_prerender.on_page_content('<span class="arithmatex">\\(\\frac{1}\\)</span>', page(), None, None)
+    with pytest.raises(PluginError, match=r"article\.zh\.md: temml: .*\n  in: \\frac\{1\}"):
+        math_prerender.on_page_content('<span class="arithmatex">\\(\\frac{1}\\)</span>', page(), None, None)
 
 
 def test_an_id_given_in_the_shortcode_is_not_a_widget_parameter_and_names_the_widgets_elements():

@@ -1,7 +1,7 @@
 """No page of the built site goes over its budget of HTML bytes and elements (tests/budgets.py)."""
 import pytest
 
-from tests.budgets import budget, weigh
+from tests.budgets import ELEMENTS, HTML_BYTES, weigh
 from tests.site_map import PAGES
 
 
@@ -10,13 +10,12 @@ from tests.site_map import PAGES
 def test_each_page_is_within_its_html_and_element_budget(built, name, lang):
     site, _ = built
     size, elements = weigh(site / PAGES[name][lang].lstrip("/") / "index.html")
-    most_bytes, most_elements = budget(name)
-    assert size <= most_bytes, f"{PAGES[name][lang]}: {size:,} bytes of HTML, over its budget of {most_bytes:,}"
-    assert elements <= most_elements, f"{PAGES[name][lang]}: {elements:,} elements, over its budget of {most_elements:,}"
+    assert size <= HTML_BYTES, f"{PAGES[name][lang]}: {size:,} bytes of HTML, over its budget of {HTML_BYTES:,}"
+    assert elements <= ELEMENTS, f"{PAGES[name][lang]}: {elements:,} elements, over its budget of {ELEMENTS:,}"
 
 
 def test_the_weighing_counts_every_element_and_byte(tmp_path):
     page = tmp_path / "index.html"
     page.write_text("<!doctype html><html><body><p>两<b>x</b></p><br><svg><path/></svg></body></html>", encoding="utf-8")
     assert weigh(page) == (len(page.read_bytes()), 7)  # html body p b br svg path
-    assert budget("article") > budget("recovery") == (400_000, 8_000)
+    assert (HTML_BYTES, ELEMENTS) == (400_000, 8_000)  # issue #28's, for every page

@@ -11,13 +11,14 @@ START = {"order": "xyz", "frame": "intrinsic", "a1": 30.0, "a2": 90.0, "a3": 20.
 @pytest.mark.parametrize("lang", ARTICLE)
 def test_math_is_typeset_with_no_raw_tex_left_visible(site, lang):
     page = site.open(ARTICLE[lang])
-    assert page.locator(".katex-display").count() >= 10
-    assert page.locator(".katex-error").count() == 0
+    assert page.locator('math[display="block"]').count() >= 10
+    assert page.locator("merror, .temml-error").count() == 0
     text = rendered_text(page, "article")
     for raw in ("$$", "\\(", "\\[", "\\begin", "\\frac"):
         assert raw not in text
-    # KaTeX's fonts are the self-hosted ones and they loaded.
-    assert page.evaluate("() => document.fonts.check('16px KaTeX_Main')")
+    # The formulas are laid out in the self-hosted math font, and it loaded.
+    assert page.evaluate("() => document.fonts.ready.then(() => document.fonts.check('16px \\'GL STIX Two Math\\''))")
+    assert page.locator("math").first.evaluate("m => getComputedStyle(m).fontFamily").startswith('"GL STIX Two Math"')
 
 
 @pytest.mark.parametrize("start, other", [("/article/", "/en/article/"), ("/en/article/", "/article/")])

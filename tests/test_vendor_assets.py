@@ -12,7 +12,8 @@ from hooks import vendor_assets
 from tests.conftest import ROOT, unzstd
 
 PYODIDE = ROOT / "vendor" / "pyodide"
-KATEX = ROOT / "node_modules" / "katex"
+TEMML = ROOT / "node_modules" / "temml"
+FONTSOURCE = ROOT / "node_modules" / "@fontsource"
 # The files the worker may load (docs/assets/widgets/boot.js), by the names it asks for.
 CORE = ["pyodide.js", "pyodide.asm.js", "pyodide.asm.wasm", "python_stdlib.zip"]
 COMPRESSED = ["pyodide.asm.wasm.zst", "pyodide.asm.js.zst", "python_stdlib-site.zip.zst", "snapshot.bin.zst",
@@ -39,7 +40,7 @@ def files_under(folder: Path) -> dict:
     return {p.relative_to(folder).as_posix(): p.read_bytes() for p in folder.rglob("*") if p.is_file()}
 
 
-def test_the_runtime_katex_and_licences_are_copied_unchanged_into_the_sites_root(tmp_path, build):
+def test_the_runtime_the_math_assets_and_licences_are_copied_into_the_sites_root(tmp_path, build):
     site = tmp_path / "site"
     build(site, site / "en")
     pyodide = site / "assets" / "pyodide"
@@ -49,12 +50,19 @@ def test_the_runtime_katex_and_licences_are_copied_unchanged_into_the_sites_root
     zstddec = ROOT / "node_modules" / "zstddec" / "LICENSE"
     assert (pyodide / "zstd-decoder-LICENSE.txt").read_bytes() == zstddec.read_bytes()
     assert b"Zstandard" in zstddec.read_bytes()  # zstd's own BSD licence travels with zstddec's
-    katex = site / "assets" / "katex"
-    assert files_under(katex / "fonts") == files_under(KATEX / "dist" / "fonts") != {}
-    assert (katex / "katex.min.css").read_bytes() == (KATEX / "dist" / "katex.min.css").read_bytes()
-    assert (katex / "LICENSE.txt").read_bytes() == (KATEX / "LICENSE").read_bytes()
+    math = site / "assets" / "math"
+    for name, source in {"temml.css": TEMML / "dist" / "Temml-Local.css", "Temml.woff2": TEMML / "dist" / "Temml.woff2",
+                         "temml-LICENSE.txt": TEMML / "LICENSE",
+                         "stix-two-text-latin-italic.woff2": FONTSOURCE / "stix-two-text/files/stix-two-text-latin-400-italic.woff2",
+                         "stix-two-text-greek-italic.woff2": FONTSOURCE / "stix-two-text/files/stix-two-text-greek-400-italic.woff2",
+                         "stix-two-math-LICENSE.txt": FONTSOURCE / "stix-two-math" / "LICENSE",
+                         "stix-two-text-LICENSE.txt": FONTSOURCE / "stix-two-text" / "LICENSE"}.items():
+        assert (math / name).read_bytes() == source.read_bytes(), name
+    # The math font is cut down (tests/test_math_font.py checks what it keeps), never shipped whole.
+    whole = FONTSOURCE / "stix-two-math/files/stix-two-math-latin-400-normal.woff2"
+    assert 0 < (math / "stix-two-math.woff2").stat().st_size < whole.stat().st_size / 2
     # The language builds (here /en/) load the root's copy: none of their own.
-    assert not (site / "en" / "assets" / "pyodide").exists() and not (site / "en" / "assets" / "katex").exists()
+    assert not (site / "en" / "assets" / "pyodide").exists() and not (site / "en" / "assets" / "math").exists()
 
 
 def test_the_site_lockfile_and_boot_json_name_what_the_worker_will_find(tmp_path, build):

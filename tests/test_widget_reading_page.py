@@ -91,19 +91,19 @@ def test_every_matrix_is_drawn_between_brackets_not_bars(seen):
 
 
 @pytest.mark.parametrize("lang", ["zh", "en"])
-def test_captions_are_set_in_katex_fonts_italic_letters_upright_digits(site, page, lang):
+def test_captions_are_set_in_the_math_fonts_italic_letters_upright_digits(site, page, lang):
     site.open(ARTICLE[lang])
     show_every_block(page)  # every block laid out, none skipped by content-visibility
     box = '[data-widget="frame-explorer"] figure:has([data-matrix="E"]) figcaption .gl-math'
     page.evaluate("document.fonts.ready.then(() => true)")
-    # "E = Rx(30°) …": the letters in KaTeX's math italic, the digits and signs in its upright roman.
-    assert {"KaTeX_Math", "KaTeX_Main"} <= platform_fonts(page, box)
-    assert platform_fonts(page, f'{box} [data-text="E-f1-axis"]') == {"KaTeX_Math"}
-    assert platform_fonts(page, f'{box} [data-text="E-f1-angle"]') == {"KaTeX_Main"}
-    # The same fonts the article's formulas use (no other font file was fetched: the guard).
-    assert platform_fonts(page, ".arithmatex .katex-html .mathnormal") == {"KaTeX_Math"}
+    # "E = Rx(30°) …": the letters in STIX Two Text's italic, the digits and signs in STIX Two Math.
+    assert {"STIX Two Text", "STIX Two Math"} <= platform_fonts(page, box)
+    assert platform_fonts(page, f'{box} [data-text="E-f1-axis"]') == {"STIX Two Text"}
+    assert platform_fonts(page, f'{box} [data-text="E-f1-angle"]') == {"STIX Two Math"}
+    # The font the article's formulas use (no other font file was fetched: the guard).
+    assert platform_fonts(page, ".arithmatex math mi") == {"STIX Two Math"}
     style = page.locator(box).first.evaluate("el => getComputedStyle(el).fontStyle")
-    assert style == "normal"  # KaTeX_Math's own italic, never a slanted roman
+    assert style == "normal"  # STIX Two Text's own italic, never a slanted roman
 
 
 def test_every_matrix_is_named_by_its_caption_in_the_page_language(seen):

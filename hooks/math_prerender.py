@@ -1,6 +1,8 @@
-"""Typeset every arithmatex formula at build time with KaTeX from npm (run in Node).
+"""Typeset every arithmatex formula at build time as MathML, with Temml from npm (run in Node).
 
-The page then needs only KaTeX's CSS and fonts: the math reads the same with JavaScript off.
+Each formula is written once, as MathML, which the browser lays out in the STIX Two Math font
+(served with the site, hooks/vendor_assets.py): no script, so the math reads the same with
+JavaScript off.
 """
 import json
 import re
@@ -10,7 +12,7 @@ from pathlib import Path
 
 from mkdocs.exceptions import PluginError
 
-SCRIPT = Path(__file__).resolve().parent.parent / "scripts" / "katex_render.mjs"
+SCRIPT = Path(__file__).resolve().parent.parent / "scripts" / "math_render.mjs"
 # pymdownx.arithmatex in generic mode wraps inline math in \( \) and display math in \[ \].
 MATH = re.compile(r'<(span|div) class="arithmatex">\\([(\[])(.*?)\\[)\]]</\1>', re.S)
 

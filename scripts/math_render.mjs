@@ -24,7 +24,9 @@ const out = JSON.parse(input).map(({ tex, display }) => {
     // No TeX annotation: the page's text is the MathML, read by screen readers and find-in-page.
     // The tree (Temml's exported __renderToMathMLTree, what renderToString writes out) is
     // adjusted before it is written.
-    const tree = temml.__renderToMathMLTree(tex, { displayMode: display, throwOnError: true, annotate: false });
+    // An inline formula may break after a top-level relation or operator, as TeX's do (wrap: "tex",
+    // with temml.css's flex-wrap): a long one would otherwise widen a phone's page.
+    const tree = temml.__renderToMathMLTree(tex, { displayMode: display, throwOnError: true, annotate: false, wrap: "tex" });
     tightScripts(tree);
     return tree.toMarkup();
   } catch (err) {

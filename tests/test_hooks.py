@@ -192,8 +192,18 @@ def test_math_is_typeset_at_build_time():
     assert "\\(" not in out and "\\[" not in out and "merror" not in out
     # R_x(θ) < 1, element by element; no TeX annotation (the formula is written once).
     assert ('<msub><mi>R</mi><mi>x</mi></msub><mrow><mo fence="true" form="prefix" stretchy="false">(</mo>'
-            '<mi>θ</mi><mo fence="true" form="postfix" stretchy="false">)</mo></mrow><mo>&lt;</mo><mn>1</mn>') in out
+            '<mi>θ</mi><mo fence="true" form="postfix" stretchy="false">)</mo></mrow><mo>&lt;</mo></mrow><mrow><mn>1</mn>') in out
     assert "annotation" not in out
+
+
+def test_an_inline_formula_may_break_after_each_top_level_relation_and_operator_as_in_tex():
+    # Each line's piece is a top-level <mrow> (temml.css wraps them); a display formula is one piece.
+    inline = math_prerender.on_page_content('<span class="arithmatex">\\(a = b + c_{k+1}\\)</span>', page(), None, None)
+    assert inline == ('<span class="arithmatex"><math><mrow><mi>a</mi><mo>=</mo></mrow><mrow><mi>b</mi><mo>+</mo></mrow>'
+                      '<mrow><msub><mi>c</mi><mrow><mi>k</mi><mo lspace="0em" rspace="0em">+</mo><mn>1</mn></mrow></msub>'
+                      '</mrow></math></span>')
+    display = math_prerender.on_page_content('<div class="arithmatex">\\[a = b + c\\]</div>', page(), None, None)
+    assert display.count("<mrow>") == 1
 
 
 def test_operators_in_scripts_are_set_tight_as_in_tex():

@@ -6,7 +6,7 @@ Usage: .venv/bin/python bench/math_screenshots.py BEFORE_SITE AFTER_SITE OUT_DIR
 where each site is a `mkdocs build` (e.g. of an older commit, in a git worktree). Writes one
 PNG per engine, language and width into OUT_DIR (before on the left, after on the right) and
 prints their paths. bench/math-output/ holds the ones that weighed the change (KaTeX 0.16.47 at
-367990d against Temml 0.14.0); WebKitGTK's MiniBrowser keeps its window wider than 375 px, so
+367990d against Temml 0.14.0); WebKitGTK's MiniBrowser keeps its window at least 447 px wide, so
 its "375" shots are of its narrowest window.
 """
 import base64

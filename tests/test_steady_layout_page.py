@@ -8,11 +8,16 @@ from tests.pages import ARTICLE, fill, settle
 
 pytestmark = pytest.mark.page
 
-# Where the buttons, the step slider and the figure of a widget are, relative to the page.
-BOXES = """root => [...root.querySelectorAll('button[data-nudge], input[name="step"], svg.gl-figure')].map(el => {
-  const r = el.getBoundingClientRect();
-  return [el.tagName, Math.round((r.top + scrollY) * 2) / 2, Math.round(r.left * 2) / 2, Math.round(r.height * 2) / 2];
-})"""
+# Where the buttons, the step slider and the figure of a widget are, relative to the widget's own
+# top: blocks above it that content-visibility had skipped may still take their real height as
+# they near the viewport (scroll anchoring keeps the reader's view where it was), and that is not
+# the widget moving its controls.
+BOXES = """root => { const top = root.getBoundingClientRect().top;
+  return [...root.querySelectorAll('button[data-nudge], input[name="step"], svg.gl-figure')].map(el => {
+    const r = el.getBoundingClientRect();
+    return [el.tagName, Math.round((r.top - top) * 2) / 2, Math.round(r.left * 2) / 2, Math.round(r.height * 2) / 2];
+  });
+}"""
 
 
 @pytest.fixture(params=[375, 1280], ids=["375px", "1280px"])

@@ -170,19 +170,16 @@ def press_previous(browser, wid: str):
     raise AssertionError(f"{browser.name}: three clicks on {wid}'s previous button moved no step")
 
 
-@pytest.mark.parametrize("lang", LANGS)
-def test_every_widget_goes_live_and_its_first_interaction_shows_scipys_numbers(watched, lang):
-    browser = watched
-    for where in WIDGET_PAGES:
-        open_live(browser, PAGES[where][lang], WIDGET_COUNT[where])
-        for wid, name, value, want in on(where, lang, CASES):
-            type_into(browser, wid, name, value)
-            assert_shows(browser, wid, want, f"{name} = {value} typed")
-            assert browser.call(FIELD, [wid, name])["message"] is None, wid
-        for wid, first in on(where, lang, STEPPERS):
-            press_previous(browser, wid)
-            until(browser, lambda: browser.call(IDLE, wid) and list(browser.call(TEXTS, wid).values()) == columns(first),
-                  f"{wid} to step back")
+def first_interactions(browser, where: str, lang: str):
+    """Each widget's first interaction (a typed value, a stepper's "previous") shows scipy's numbers."""
+    for wid, name, value, want in on(where, lang, CASES):
+        type_into(browser, wid, name, value)
+        assert_shows(browser, wid, want, f"{name} = {value} typed")
+        assert browser.call(FIELD, [wid, name])["message"] is None, wid
+    for wid, first in on(where, lang, STEPPERS):
+        press_previous(browser, wid)
+        until(browser, lambda: browser.call(IDLE, wid) and list(browser.call(TEXTS, wid).values()) == columns(first),
+              f"{wid} to step back")
 
 
 # Bad input, typed key by key: letters in every widget's field (refused key by key, so nothing is
@@ -190,46 +187,56 @@ def test_every_widget_goes_live_and_its_first_interaction_shows_scipys_numbers(w
 BAD = [(wid, name, "abc", "input-bad") for wid, name, _, _ in CASES] + [("interpolation-1", "t", "5", "input-range")]
 
 
+def bad_input(browser, where: str, lang: str):
+    """Bad input gets its translated message and keeps the numbers shown before it."""
+    for wid, name, text, key in on(where, lang, BAD):
+        before = browser.call(CELLS, wid)
+        field = browser.call(FIELD, [wid, name])
+        type_into(browser, wid, name, text)
+        key = field[key] if key == "input-range" else key  # a quaternion's field has its own range message
+        said = messages(wid.rsplit("-", 1)[0], lang)[key].replace("{lo}", field["min"]).replace("{hi}", field["max"])
+        until(browser, lambda: browser.call(FIELD, [wid, name])["message"] == said, f"{wid}'s message for {text!r}")
+        now = browser.call(FIELD, [wid, name])
+        if key == "input-bad":  # refused keys never reach the field: it keeps its number, which is valid
+            assert (now["value"], now["invalid"]) == (field["value"], None), wid
+        else:  # a number out of range stays in the field, marked invalid
+            assert (now["value"], now["invalid"]) == (text, "true"), wid
+        assert browser.call(CELLS, wid) == before, wid
+        type_into(browser, wid, name, field["value"])
+        browser.keys(f'#{wid} input[type="number"][name="{name}"]', "Tab")  # leaving the field clears its message
+        # Headless Firefox's document never has focus, so it fires no blur: there only the numbers are checked.
+        if browser.call("() => document.hasFocus()"):
+            until(browser, lambda: browser.call(FIELD, [wid, name])["message"] is None, f"{wid}'s message to go")
+        until(browser, lambda: browser.call(IDLE, wid) and browser.call(CELLS, wid) == before, f"{wid} to show its numbers again")
+
+
+def linked(browser, where: str, lang: str):
+    """The page opened from a link that names every case's field (and each stepper's step 1) shows
+    that state, as a new load."""
+    cases, steppers = on(where, lang, CASES), on(where, lang, STEPPERS)
+    query = "&".join([f"{wid}.{name}={value}" for wid, name, value, _ in cases] +
+                     [f"{wid}.step=1" for wid, first in steppers if not np.allclose(first, np.eye(3))])
+    open_live(browser, f"{PAGES[where][lang]}?{query}", WIDGET_COUNT[where])
+    for wid, name, value, want in cases:
+        assert_shows(browser, wid, want, f"{name} = {value} from the link")
+        assert float(browser.call(FIELD, [wid, name])["value"]) == float(value), wid
+    for wid, first in steppers:
+        if not np.allclose(first, np.eye(3)):
+            until(browser, lambda: list(browser.call(TEXTS, wid).values()) == columns(first), f"{wid} at step 1")
+
+
+# One test per engine and language, two loads of each page: the reader's first interactions and
+# bad input share a load (bad input is judged against the numbers shown just before it, whatever
+# set them), and the link is a load of its own. Three tests once, with a load each, held the same
+# assertions; a WebKitGTK load of a page with widgets is most of each test's time.
 @pytest.mark.parametrize("lang", LANGS)
-def test_bad_input_gets_its_translated_message_and_keeps_the_numbers(watched, lang):
+def test_every_widget_goes_live_answers_scipys_numbers_refuses_bad_input_and_takes_a_link(watched, lang):
     browser = watched
     for where in WIDGET_PAGES:
         open_live(browser, PAGES[where][lang], WIDGET_COUNT[where])
-        for wid, name, text, key in on(where, lang, BAD):
-            before = browser.call(CELLS, wid)
-            field = browser.call(FIELD, [wid, name])
-            type_into(browser, wid, name, text)
-            key = field[key] if key == "input-range" else key  # a quaternion's field has its own range message
-            said = messages(wid.rsplit("-", 1)[0], lang)[key].replace("{lo}", field["min"]).replace("{hi}", field["max"])
-            until(browser, lambda: browser.call(FIELD, [wid, name])["message"] == said, f"{wid}'s message for {text!r}")
-            now = browser.call(FIELD, [wid, name])
-            if key == "input-bad":  # refused keys never reach the field: it keeps its number, which is valid
-                assert (now["value"], now["invalid"]) == (field["value"], None), wid
-            else:  # a number out of range stays in the field, marked invalid
-                assert (now["value"], now["invalid"]) == (text, "true"), wid
-            assert browser.call(CELLS, wid) == before, wid
-            type_into(browser, wid, name, field["value"])
-            browser.keys(f'#{wid} input[type="number"][name="{name}"]', "Tab")  # leaving the field clears its message
-            # Headless Firefox's document never has focus, so it fires no blur: there only the numbers are checked.
-            if browser.call("() => document.hasFocus()"):
-                until(browser, lambda: browser.call(FIELD, [wid, name])["message"] is None, f"{wid}'s message to go")
-            until(browser, lambda: browser.call(IDLE, wid) and browser.call(CELLS, wid) == before, f"{wid} to show its numbers again")
-
-
-@pytest.mark.parametrize("lang", LANGS)
-def test_a_link_sets_every_widget_it_names(watched, lang):
-    browser = watched
-    for where in WIDGET_PAGES:
-        cases, steppers = on(where, lang, CASES), on(where, lang, STEPPERS)
-        query = "&".join([f"{wid}.{name}={value}" for wid, name, value, _ in cases] +
-                         [f"{wid}.step=1" for wid, first in steppers if not np.allclose(first, np.eye(3))])
-        open_live(browser, f"{PAGES[where][lang]}?{query}", WIDGET_COUNT[where])
-        for wid, name, value, want in cases:
-            assert_shows(browser, wid, want, f"{name} = {value} from the link")
-            assert float(browser.call(FIELD, [wid, name])["value"]) == float(value), wid
-        for wid, first in steppers:
-            if not np.allclose(first, np.eye(3)):
-                until(browser, lambda: list(browser.call(TEXTS, wid).values()) == columns(first), f"{wid} at step 1")
+        first_interactions(browser, where, lang)
+        bad_input(browser, where, lang)
+        linked(browser, where, lang)
 
 
 @pytest.mark.parametrize("lang", LANGS)

@@ -34,6 +34,14 @@ def test_widget_buttons_keep_readable_text_when_hovered_and_focused(site, page, 
     assert checked >= 20
 
 
+# The middle of button i, scrolled into view, and nothing else there: where the mouse hovers it.
+CENTRE = """i => { const b = document.querySelector(`[data-contrast-check="${i}"]`);
+  b.scrollIntoView({block: 'center', behavior: 'instant'});
+  const r = b.getBoundingClientRect(), x = r.x + r.width / 2, y = r.y + r.height / 2;
+  if (!b.contains(document.elementFromPoint(x, y))) throw new Error(`covered: ${b.outerHTML.slice(0, 80)}`);
+  return [x, y]; }"""
+
+
 def buttons_are_readable(page, where: str) -> int:
     """Every enabled widget button on the page at rest, hovered and focused; how many there were.
     A disabled button (a stepper at its end) is exempt from contrast (WCAG 1.4.3). Read in one
@@ -44,9 +52,13 @@ def buttons_are_readable(page, where: str) -> int:
     for label, got in zip(labels, contrasts(buttons)):
         assert got >= TEXT, f"{label} at rest"
     buttons.evaluate_all("els => els.forEach((el, i) => { el.dataset.contrastCheck = i; })")
+    # Material's buttons fade to their hover colours (125 ms): with reduced motion they change at
+    # once, so the colour read just after the mouse arrives is the hovered one, not one on the way.
+    page.emulate_media(reduced_motion="reduce")
     for i, label in enumerate(labels):
         button = page.locator(f'[data-contrast-check="{i}"]')  # found at once, where :visible is not
-        button.hover()
+        page.mouse.move(*page.evaluate(CENTRE, i))
+        assert button.evaluate("el => el.matches(':hover')"), f"{label} not under the mouse"
         assert contrast(button) >= TEXT, f"{label} hovered"
     page.mouse.move(0, 0)
     focused = contrasts(buttons, focus=True)

@@ -131,14 +131,15 @@ def test_shift_tab_never_hides_focus_under_the_header(site, page, lang):
         box = page.evaluate("""() => {
           const el = document.activeElement, r = el.getBoundingClientRect();
           const where = el.closest('.gl-widget') ? 'widget' : el.closest('.md-content') ? 'content' : 'outside';
-          return { where, top: r.top, bottom: r.bottom, tag: el.outerHTML.slice(0, 80) };
+          const header = document.querySelector('.md-header').getBoundingClientRect().bottom;
+          return { where, top: r.top, bottom: r.bottom, header, tag: el.outerHTML.slice(0, 80) };
         }""")
         if box["where"] == "outside" and seen:
             break
         if box["where"] != "widget":
             continue
         seen += 1
-        assert box["top"] >= header_bottom(page) - 0.5 and box["bottom"] <= 900.5, f"{lang}: {box}"
+        assert box["top"] >= box["header"] - 0.5 and box["bottom"] <= 900.5, f"{lang}: {box}"
     assert seen >= 60, f"{lang}: only {seen} widget focus stops"
 
 

@@ -45,8 +45,10 @@ def test_an_old_link_is_forwarded_within_the_sub_path(page, guard, subpath_serve
     page.wait_for_url(f"{subpath_server}{SITE['no-escape']['zh']}#apollo-11", wait_until="load")
 
 
+# One visit of each page for both checks: its policy and what it blocked while the page went live
+# and then showed every block, and the text a reader sees once every block is shown.
 @pytest.mark.parametrize("path", PAGES)
-def test_every_page_has_a_strict_csp_and_nothing_it_blocks(site, page, path):
+def test_every_page_has_a_strict_csp_blocks_nothing_and_shows_no_nan_undefined_or_object(site, page, path):
     violations = []
     page.on("console", lambda m: "Content Security Policy" in m.text and violations.append(m.text))
     site.open(path)
@@ -54,6 +56,9 @@ def test_every_page_has_a_strict_csp_and_nothing_it_blocks(site, page, path):
     script_src = re.search(r"script-src ([^;]+)", policy).group(1).split()
     assert "'unsafe-inline'" not in script_src and "'unsafe-eval'" not in script_src
     assert not re.search(r"https?:", policy)
+    text = rendered_text(page, "body")
+    for bad in ("NaN", "undefined", "[object Object]"):
+        assert bad not in text
     assert violations == []
 
 
@@ -71,14 +76,6 @@ def test_a_csp_violation_is_reported_and_blocked(site, page, guard):
     assert page.evaluate("() => window.__injected") is None
     off = page.evaluate("""() => fetch('http://127.0.0.2:9/x').then(() => 'fetched', e => 'refused')""")
     assert off == "refused"
-
-
-@pytest.mark.parametrize("path", PAGES)
-def test_no_nan_undefined_or_object_text_on_any_page(site, page, path):
-    site.open(path)
-    text = rendered_text(page, "body")
-    for bad in ("NaN", "undefined", "[object Object]"):
-        assert bad not in text
 
 
 def test_each_boot_file_is_downloaded_once_and_no_upstream_fallback_at_all(site, page):

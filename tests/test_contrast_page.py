@@ -26,6 +26,9 @@ def open_article(site, page, lang, scheme):
 
 @pytest.mark.parametrize("lang", ARTICLE)
 def test_widget_buttons_keep_readable_text_when_hovered_and_focused(site, page, lang, scheme):
+    # Material's buttons fade to their hover colours (125 ms): with reduced motion they change at
+    # once, so the colour read just after the mouse arrives is the hovered one, not one on the way.
+    page.emulate_media(reduced_motion="reduce")
     checked = 0
     for where in each_widget_page(site, lang):
         show_every_block(page)
@@ -52,9 +55,6 @@ def buttons_are_readable(page, where: str) -> int:
     for label, got in zip(labels, contrasts(buttons)):
         assert got >= TEXT, f"{label} at rest"
     buttons.evaluate_all("els => els.forEach((el, i) => { el.dataset.contrastCheck = i; })")
-    # Material's buttons fade to their hover colours (125 ms): with reduced motion they change at
-    # once, so the colour read just after the mouse arrives is the hovered one, not one on the way.
-    page.emulate_media(reduced_motion="reduce")
     for i, label in enumerate(labels):
         button = page.locator(f'[data-contrast-check="{i}"]')  # found at once, where :visible is not
         page.mouse.move(*page.evaluate(CENTRE, i))

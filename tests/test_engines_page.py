@@ -227,8 +227,8 @@ def linked(browser, where: str, lang: str):
 
 # One test per engine and language, two loads of each page: the reader's first interactions and
 # bad input share a load (bad input is judged against the numbers shown just before it, whatever
-# set them), and the link is a load of its own. Three tests once, with a load each, held the same
-# assertions; a WebKitGTK load of a page with widgets is most of each test's time.
+# set them), and the link is a load of its own: a WebKitGTK load of a page with widgets is most of
+# the test's time.
 @pytest.mark.parametrize("lang", LANGS)
 def test_every_widget_goes_live_answers_scipys_numbers_refuses_bad_input_and_takes_a_link(watched, lang):
     browser = watched

@@ -114,6 +114,7 @@ extra_css:
 extra_javascript:
   - assets/javascripts/reader-place.js
   - assets/javascripts/palette-switch.js
+  - assets/javascripts/scroll-stops.js
 
 watch:
   - widgets

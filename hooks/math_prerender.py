@@ -31,7 +31,8 @@ def on_page_content(html, page, config, files):
 
 
 def wrap(tag: str, html: str) -> str:
-    # A wide display formula scrolls sideways: focusable, so the keyboard can scroll it too.
+    # A wide display formula scrolls sideways: focusable, so the keyboard can scroll it too
+    # (scroll-stops.js keeps the stop only on those that do scroll).
     focus = ' tabindex="0"' if tag == "div" else ""
     return f'<{tag} class="arithmatex"{focus}>{html}</{tag}>'
 

@@ -1,5 +1,5 @@
-"""axe-core on every page, both languages, light and dark: no serious or critical violation; the
-sliders operable and announced; a step spoken once, and the lock note in a live region; a focused
+"""axe-core on every page, both languages, light and dark: no serious or critical violation; every
+widget named in the accessibility tree; the sliders operable and announced; a step spoken once, and the lock note in a live region; a focused
 figure's whole focus ring."""
 import base64
 import re
@@ -19,7 +19,7 @@ PAGE_OF_ONE_WIDGET = SITE["interpolation"]
 
 @pytest.mark.parametrize("scheme", ["light", "dark"])
 @pytest.mark.parametrize("path", PAGES)
-def test_no_serious_or_critical_axe_violations(site, page, path, scheme):
+def test_no_serious_or_critical_axe_violations_and_every_widget_named(site, page, path, scheme):
     page.emulate_media(color_scheme=scheme)
     page.add_init_script(AXE)  # injected by the browser, not as a page script: the CSP stays on
     site.open(path)
@@ -34,6 +34,31 @@ def test_no_serious_or_critical_axe_violations(site, page, path, scheme):
                f"{n['target'][0]} ({n['failureSummary']})" for n in v["nodes"][:4])
            for v in result["violations"] if v["impact"] in ("serious", "critical")]
     assert bad == [], "\n".join(bad)
+    if scheme == "light":
+        assert_every_widget_is_named(page)
+
+
+def assert_every_widget_is_named(page):
+    """As Chromium's accessibility tree has it: each widget a group named by its visible title
+    (in the page's language), each figure-stepper a figure named by its caption."""
+    lang = page.evaluate("() => document.documentElement.lang")
+    cdp = page.context.new_cdp_session(page)
+    try:
+        document = cdp.send("DOM.getDocument", {"depth": 0})["root"]["nodeId"]
+        roots = cdp.send("DOM.querySelectorAll", {"nodeId": document, "selector": "[data-widget]"})["nodeIds"]
+        for node, (name, title) in zip(roots, page.evaluate(
+                "() => [...document.querySelectorAll('[data-widget]')].map(w => [w.dataset.widget, w.querySelector('.gl-title')?.innerText])")):
+            if name == "figure-stepper":
+                node = cdp.send("DOM.querySelector", {"nodeId": node, "selector": "figure"})["nodeId"]
+            tree = cdp.send("Accessibility.getPartialAXTree", {"nodeId": node, "fetchRelatives": False})["nodes"][0]
+            role, said = tree["role"]["value"], tree["name"]["value"]
+            if name == "figure-stepper":
+                label = messages(name, lang)["figure-label"]
+                assert role == "figure" and re.match(re.escape(label).replace(r"\{n\}", r"\d+"), said), (name, role, said)
+            else:
+                assert (role, said) == ("group", messages(name, lang)["title"]) and title == said, (name, role, said, title)
+    finally:
+        cdp.detach()
 
 
 def test_sliders_are_operable_and_announced_in_the_page_language(site, page):

@@ -1,5 +1,5 @@
 """On a 375 px wide phone every widget fits: no horizontal page scroll, controls reachable and
-large enough to touch, a stepper's buttons on one row."""
+large enough to touch (a snippet's copy button too, above its code), a stepper's buttons on one row."""
 from urllib.parse import urlparse
 
 import pytest
@@ -27,6 +27,17 @@ BOXES = """() => { """ + VISIBLE + """
 }"""
 
 
+OPEN_PYTHON = "() => document.querySelectorAll('details.gl-python').forEach(d => { d.open = true; })"
+# Each Python snippet's copy button and the first line of its code, top and bottom.
+CODE_BUTTONS = """() => [...document.querySelectorAll('.gl-code')].map(pre => {
+  const button = pre.querySelector('.md-code__button').getBoundingClientRect();
+  const text = document.createRange();
+  text.selectNodeContents(pre.querySelector('code'));
+  const line = text.getClientRects()[0];
+  return {id: pre.querySelector('code').id, button: [button.top, button.bottom], line: [line.top, line.bottom]};
+})"""
+
+
 @pytest.fixture(scope="module", params=list(ARTICLE))
 def seen(request, visit):
     """(lang, each page with widgets as laid out at 375 px, every block shown): each such page is
@@ -35,10 +46,12 @@ def seen(request, visit):
 
     def read(page):
         show_every_block(page)  # an overflowing block would otherwise be clipped, not measured
+        page.evaluate(OPEN_PYTHON)  # its code and copy button measured too
         where = next(w for w in WIDGET_PAGES if urlparse(page.url).path == PAGES[w][lang])
         shot = ROOT / "test-results" / f"mobile-{where}-{lang}.png"
         shot.parent.mkdir(exist_ok=True)
-        return {"where": where, **page.evaluate(BOXES), "png": page.screenshot(path=str(shot), full_page=True)}
+        return {"where": where, **page.evaluate(BOXES), "code": page.evaluate(CODE_BUTTONS),
+                "png": page.screenshot(path=str(shot), full_page=True)}
 
     return lang, list(visit([PAGES[where][lang] for where in WIDGET_PAGES], read).values())
 
@@ -60,6 +73,12 @@ def test_every_widget_control_is_large_enough_to_touch(seen):
              for shown in seen[1] for widget in shown["widgets"] for control in widget["controls"]
              if control["box"]["height"] < TARGET or control["box"]["width"] < TARGET]
     assert small == [], small[:5]
+
+
+def test_a_snippets_copy_button_sits_above_its_code_not_on_its_first_line(seen):
+    codes = [code for shown in seen[1] for code in shown["code"]]
+    assert len(codes) >= 10
+    assert [c for c in codes if c["button"][1] > c["line"][0] + 0.5] == []
 
 
 @pytest.mark.parametrize("lang", ARTICLE)

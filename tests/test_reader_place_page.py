@@ -121,26 +121,38 @@ def test_language_switch_works_without_widgets_on_a_text_page(site, page):
     assert page.evaluate("() => document.documentElement.lang") == "zh"
 
 
+# Where the focused element lies once the page has scrolled to it and Material has shown or hidden
+# its "Back to top" button (on the scroll, a frame later), with the header's bottom and that button.
+FOCUSED = """async () => {
+  await new Promise(done => requestAnimationFrame(() => requestAnimationFrame(done)));
+  const el = document.activeElement, r = el.getBoundingClientRect();
+  const where = el.closest('.gl-widget') ? 'widget' : el.closest('.md-content') ? 'content' : 'outside';
+  const header = document.querySelector('.md-header').getBoundingClientRect().bottom;
+  const top = document.querySelector('.md-top');
+  const button = top && !top.hidden ? top.getBoundingClientRect() : null;
+  const covered = Boolean(button) && r.left < button.right && r.right > button.left && r.top < button.bottom && r.bottom > button.top;
+  return { where, top: r.top, bottom: r.bottom, header, shown: Boolean(button), covered, tag: el.outerHTML.slice(0, 80) };
+}"""
+
+
 @pytest.mark.parametrize("lang", ARTICLE)
-def test_shift_tab_never_hides_focus_under_the_header(site, page, lang):
+def test_shift_tab_never_hides_focus_under_the_header_or_back_to_top(site, page, lang):
     site.open(ARTICLE[lang])
     page.locator(".md-footer a").last.focus()
-    seen = 0
+    seen, shown = 0, 0
     for _ in range(400):
         page.keyboard.press("Shift+Tab")
-        box = page.evaluate("""() => {
-          const el = document.activeElement, r = el.getBoundingClientRect();
-          const where = el.closest('.gl-widget') ? 'widget' : el.closest('.md-content') ? 'content' : 'outside';
-          const header = document.querySelector('.md-header').getBoundingClientRect().bottom;
-          return { where, top: r.top, bottom: r.bottom, header, tag: el.outerHTML.slice(0, 80) };
-        }""")
+        box = page.evaluate(FOCUSED)
         if box["where"] == "outside" and seen:
             break
-        if box["where"] != "widget":
+        if box["where"] == "outside":
             continue
-        seen += 1
+        seen += box["where"] == "widget"
+        shown += box["shown"]
+        assert not box["covered"], f"{lang}: under Back to top: {box}"
         assert box["top"] >= box["header"] - 0.5 and box["bottom"] <= 900.5, f"{lang}: {box}"
     assert seen >= 60, f"{lang}: only {seen} widget focus stops"
+    assert shown >= 20, f"{lang}: Back to top was shown at only {shown} stops"  # it shows while the page scrolls up
 
 
 # The header's controls a keyboard reader can reach (Material's palette toggle is a label).

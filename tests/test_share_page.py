@@ -124,7 +124,7 @@ def test_a_hostile_value_inserts_nothing_and_runs_nothing(site, lang):
     assert_shows_oracle(widget, {**START, "a1": 45.0})
 
 
-def test_copy_link_round_trip_opens_the_same_numbers_in_a_new_tab(context, page, site, lang):
+def test_copy_link_round_trip_opens_the_same_numbers_in_a_new_tab_and_without_a_clipboard_shows_the_link(context, page, site, lang):
     context.grant_permissions(["clipboard-read", "clipboard-write"], origin=site.url)
     page = site.open(ARTICLE[lang])
     address = page.url
@@ -148,7 +148,11 @@ def test_copy_link_round_trip_opens_the_same_numbers_in_a_new_tab(context, page,
     copied = page.evaluate("() => navigator.clipboard.readText()")
     assert copied == site.url + ARTICLE[lang] + (
         f"?{ID}.order=zyz&{ID}.frame=extrinsic&{ID}.a1=-12.5&{ID}.a3=16&{ID}.az=40#{ID}")
-    assert note.text_content() == f'{messages("frame-explorer", lang)["link-copied"]} {copied}'
+    # A screen reader hears the sentence alone; the address is shown beside it, out of any live region.
+    assert note.text_content() == messages("frame-explorer", lang)["link-copied"]
+    shown = widget.locator('[data-role="link-url"]')
+    assert shown.text_content() == copied and shown.is_visible()
+    assert shown.evaluate("e => e.closest('[aria-live]')") is None
     fresh = context.new_page()
     fresh.goto(copied)
     wait_state(fresh, "ready")
@@ -156,6 +160,12 @@ def test_copy_link_round_trip_opens_the_same_numbers_in_a_new_tab(context, page,
     assert read(fresh.locator(WIDGET)) == before
     assert fresh.evaluate("() => location.hash") == f"#{ID}"
     fresh.close()
+    # Without a clipboard (an insecure page, a refused permission) the reader is told to copy the link shown.
+    page.evaluate("() => Object.defineProperty(Navigator.prototype, 'clipboard', { get: () => undefined })")
+    widget.locator('[data-role="copy-link"]').click()
+    page.wait_for_function("([n, want]) => document.querySelector(n).textContent === want",
+                           arg=[f'{WIDGET} [data-role="link-note"]', messages("frame-explorer", lang)["link-manual"]])
+    assert shown.text_content() == copied
 
 
 def test_keyboard_reaches_copy_link_and_the_python_disclosure(context, site, lang):

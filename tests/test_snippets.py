@@ -1,5 +1,6 @@
 """The "Python" snippet of each widget: run as a script, it computes what the widget shows."""
 import ast
+import re
 import contextlib
 import io
 import warnings
@@ -26,6 +27,14 @@ def run(script: str) -> tuple:
     with contextlib.redirect_stdout(out):
         exec(compile(script, "<snippet>", "exec"), namespace)
     return namespace, out.getvalue()
+
+
+def numbers(printed: str) -> list:
+    """The numbers a script printed, as written: numpy's brackets dropped. Written as the page
+    writes them (four decimals, no -0, no exponent), the matrices' are the page's cells."""
+    words = printed.replace("[", " ").replace("]", " ").split()
+    assert all(re.fullmatch(r"-?\d+\.\d{4}", w) and w != "-0.0000" for w in words), printed
+    return words
 
 
 def imported(script: str) -> set:
@@ -59,7 +68,7 @@ def test_frame_explorer_snippet_computes_E_as_scipy_and_the_widget_do(order, fra
             assert np.abs(ns[f"R{i + 1}"] - single).max() <= 1e-12, (lang, i)
             assert np.abs(ns[f"R{i + 1}"] - shown(data["matrices"][f"R{i + 1}"])).max() <= 5e-5 + 1e-12
         assert np.abs(ns["E"] - shown(data["matrices"]["E"])).max() <= 5e-5 + 1e-12, lang
-        assert printed == f"{ns['E']}\n", lang
+        assert numbers(printed) == data["matrices"]["E"], lang
         assert (ns["a1"], ns["a2"], ns["a3"]) == (a1, a2, a3), "the live values, unrounded"
 
 
@@ -249,7 +258,7 @@ def test_each_snippet_computes_the_widgets_matrices_as_scipy_does(name):
                 got = ns[matrix.replace("-", "_")]
                 assert np.abs(got - want).max() <= 1e-12, (lang, matrix)
                 assert np.abs(got - shown(data["matrices"][matrix])).max() <= 5e-5 + 1e-12, (lang, matrix)
-                assert str(got) in printed, (lang, matrix)
+                assert " ".join(data["matrices"][matrix]) in " ".join(numbers(printed)), (lang, matrix)
 
     check()
 
@@ -296,13 +305,13 @@ def test_each_snippet_is_laid_out_as_pep_8_asks_and_its_helpers_say_what_they_do
                 assert f'"""{snippets.COMMENTS[lang][helper + "-doc"]}"""' in script, (name, lang, helper)
 
 
-def test_a_snippet_showing_one_matrix_prints_it_plainly_and_several_one_per_paragraph():
+def test_a_snippet_prints_one_matrix_plainly_and_several_one_per_paragraph_in_the_pages_format():
     for lang in ("zh", "en"):
         one = snippets.frame_explorer("xyz", "intrinsic", 30.0, 40.0, 50.0)[lang]
-        assert one.endswith("\nprint(E)\n"), lang
+        assert one.endswith(f"\n{snippets.PRINTED}\n    print(E)\n"), lang
         lab = api.call("gimbal-lock-lab", {})["code"]["python"][lang]
         last = lab.rstrip("\n").splitlines()[-1]
-        assert last.startswith("print(") and last.endswith(", sep='\\n\\n')") and last.count(",") >= 2, last
+        assert last.startswith("    print(") and last.endswith(", sep='\\n\\n')") and last.count(",") >= 2, last
 
 
 
@@ -321,4 +330,4 @@ def test_lock_flight_snippet_prints_scipys_angles_and_rates_that_turn_at_omega(p
         moved = Rotation.from_euler("XYZ", ns["angles"] + h * ns["rates"], degrees=True)
         assert np.allclose(np.degrees((moved * turned.inv()).as_rotvec()) / h, omega, atol=1e-3 * (1 + np.abs(ns["rates"]).max()))
         assert np.allclose([float(data["text"][f"rate-{n}"]) for n in (1, 2, 3)], ns["rates"], atol=0.005 + 1e-9)
-        assert str(ns["rates"]) in printed and str(ns["angles"]) in printed, lang
+        assert np.allclose([float(n) for n in numbers(printed)], [*ns["E"].ravel(), *ns["angles"], *ns["rates"]], atol=5e-5, rtol=0), lang

@@ -5,6 +5,7 @@ SAY_KEYS = ("commute", "differ")
 
 STRINGS = {
     "zh": {
+        "title": "顺序要紧：Rx(θ) Rz(φ) 与 Rz(φ) Rx(θ)",
         "angle-label": "{n}：绕 {axis} 轴转过的角",
         "diff": "两者之差",
         "maxdiff": "差矩阵中绝对值最大的元素：",
@@ -15,6 +16,7 @@ STRINGS = {
         "figures-hint": "拖动任一图形，或选中它后按方向键，即可同时转动两幅图的视角",
     },
     "en": {
+        "title": "Order matters: Rx(θ) Rz(φ) against Rz(φ) Rx(θ)",
         "angle-label": "{n}: angle about {axis}",
         "diff": "Their difference",
         "maxdiff": "Largest absolute entry of the difference:",

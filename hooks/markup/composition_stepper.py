@@ -5,6 +5,7 @@ SAY_KEYS = ("step-0", "step-1", "step-2", "axis-none", "axis-x", "axis-world-y",
 
 STRINGS = {
     "zh": {
+        "title": "外旋与内旋，一步一步对照",
         "step": "步骤",
         "step-prev": "上一步",
         "step-next": "下一步",
@@ -29,6 +30,7 @@ STRINGS = {
         "maxdiff-same": "对照：内旋 x-y′ 与同样顺序的外旋 x-y 之差的最大绝对值：",
     },
     "en": {
+        "title": "Extrinsic against intrinsic, step by step",
         "step": "Step",
         "step-prev": "Previous step",
         "step-next": "Next step",

@@ -4,6 +4,7 @@ NAME = "conjugation"
 
 STRINGS = {
     "zh": {
+        "title": "绕转动后的轴 y′ 旋转：罗德里格斯公式与共轭",
         "angle-label": "{n}：绕 {axis} 轴转过的角",
         "axis": "转轴 y′ = Rx(α) {e_y} =",
         "rodrigues": "罗德里格斯公式，绕单位向量 y′",
@@ -15,6 +16,7 @@ STRINGS = {
         "figure-title": "两次旋转后的物体坐标轴（红 x、绿 y、蓝 z）、灰色的世界坐标轴，以及高亮的轴 y′：物体的 y 轴始终落在它上面",
     },
     "en": {
+        "title": "A turn about the moved axis y′: Rodrigues' formula against the conjugate",
         "angle-label": "{n}: angle about {axis}",
         "axis": "The axis y′ = Rx(α) {e_y} =",
         "rodrigues": "Rodrigues' formula about the unit vector y′",

@@ -23,6 +23,7 @@ LANGUAGE_NAMES = {"python": "Python", "javascript": "JavaScript (Node)", "cpp": 
                   "matlab": "MATLAB"}
 STRINGS = {
     "zh": {
+        "title": "同一个姿态，在各个库的约定里",
         "figure-title": "按所设姿态摆放的物体（红 x、绿 y、蓝 z）与灰色的世界坐标轴",
         "matrix-caption": "{R}：本页约定下的姿态（主动旋转，列向量，右手系）",
         "libraries": "同一个姿态在各个库中的写法",
@@ -45,6 +46,7 @@ STRINGS = {
         "matlab-same": "eul2rotm 是内旋；外旋时序列和角都反过来。旧版本（如 R2021a）只接受 ZYX、ZYZ、XYZ。",
     },
     "en": {
+        "title": "One orientation in each library's convention",
         "figure-title": "The object in the orientation set (x red, y green, z blue) and the grey world axes",
         "matrix-caption": "{R}, the orientation in this page's terms (active, column vectors, right-handed)",
         "libraries": "The same orientation as each library writes it",

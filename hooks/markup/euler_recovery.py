@@ -10,6 +10,7 @@ SAY_KEYS = ("lock-at", "lock-near", "lock-far", "lock-at-figure", "lock-near-fig
 TURNS = [(axis, sign) for axis in "xyz" for sign in (1, -1)]
 STRINGS = {
     "zh": {
+        "title": "由四元数求欧拉角",
         "sentence-gap": "",
         "q-legend": "姿态：四元数 q = (w, x, y, z)，实部在前，长度任意但不为零",
         "q-w": "w（实部）",
@@ -45,6 +46,7 @@ STRINGS = {
         "family": "在万向锁处，解构成一个单参数族：任取 θ₃ = t，θ₁ 由上面的组合确定。族中另外两员：",
     },
     "en": {
+        "title": "Euler angles from a quaternion",
         "sentence-gap": " ",
         "q-legend": "Orientation: a quaternion q = (w, x, y, z), scalar first, of any non-zero length",
         "q-w": "w (scalar part)",

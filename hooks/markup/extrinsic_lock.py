@@ -5,6 +5,7 @@ NAME = "extrinsic-lock"
 SAY_KEYS = ("snap-on", "snap-off", "agree-exact", "agree-shown", "agree-no", "story-locked", "story-free")
 STRINGS = {
     "zh": {
+        "title": "只用世界坐标轴的万向锁：外旋 z–y–x",
         "sentence-gap": "",
         "angle-label": "a{n}：第 {n} 步，绕世界 {axis}",
         "axis-a1": "{axis} 轴（即正文里的 β）",
@@ -27,6 +28,7 @@ STRINGS = {
                         "和第 1 步绕物体 z 轴的转动；两者共轴时加粗显示。",
     },
     "en": {
+        "title": "Gimbal lock with world axes only: extrinsic z–y–x",
         "sentence-gap": " ",
         "angle-label": "a{n}: step {n}, about world {axis}",
         "axis-a1": "{axis} (the article's β)",

@@ -6,6 +6,7 @@ SAY_KEYS = ("agree-exact", "agree-shown", "agree-no", "dof4-full", "dof4-near", 
         "pairs-none", "pairs-xz", "pairs-yx", "pairs-both")
 STRINGS = {
     "zh": {
+        "title": "第四个平衡环",
         "sentence-gap": "",
         "angle-label": "{n}：{axis}",
         "axis-alpha": "绕 {axis} 轴（第一个环，最外层）",
@@ -35,6 +36,7 @@ STRINGS = {
         "dof4-locked": "秩为 2：四个环只张成两个方向，又锁死了。",
     },
     "en": {
+        "title": "A fourth gimbal",
         "sentence-gap": " ",
         "angle-label": "{n}: {axis}",
         "axis-alpha": "about {axis} (first ring, outermost)",

@@ -2,7 +2,7 @@
 from hooks.markup import sequence_choices
 
 NAME = "frame-explorer"
-STRINGS = {"zh": {}, "en": {}}
+STRINGS = {"zh": {"title": "坐标系探索器：按任意顺序的三次旋转"}, "en": {"title": "Frame explorer: three rotations in any order"}}
 
 
 def context(params: dict, data: dict, spec: dict, t: dict) -> dict:

@@ -7,6 +7,7 @@ SAY_KEYS = ("snap-on", "snap-off", "agree-exact", "agree-shown", "agree-no", "nu
         "trace-locked", "trace-free")
 STRINGS = {
     "zh": {
+        "title": "万向锁实验室：三个环与自由度",
         "sentence-gap": "",
         "angle-label": "{n}：{axis}",
         "axis-alpha": "绕 {axis} 轴（外环）",
@@ -51,6 +52,7 @@ STRINGS = {
         "trace-free": "z 轴描出一个绕世界 x 轴、半径为 |cos θ| 的圆：β 从不移动它，只有 α 能。",
     },
     "en": {
+        "title": "Gimbal lock lab: three rings and their degrees of freedom",
         "sentence-gap": " ",
         "angle-label": "{n}: {axis}",
         "axis-alpha": "about {axis} (outer ring)",

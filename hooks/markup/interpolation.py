@@ -5,6 +5,7 @@ from widgets.interpolation import PRESETS
 NAME = "interpolation"
 STRINGS = {
     "zh": {
+        "title": "逐角线性插值与 slerp",
         "sentence-gap": "",
         "angle-label": "θ{n}：{axis}",
         "axis-label": "绕 {axis} 轴",
@@ -30,6 +31,7 @@ STRINGS = {
         "slerp-matrix": "{E}：slerp",
     },
     "en": {
+        "title": "Angles interpolated one by one against slerp",
         "sentence-gap": " ",
         "angle-label": "θ{n}: {axis}",
         "axis-label": "about {axis}",

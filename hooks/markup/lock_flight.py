@@ -7,6 +7,7 @@ from widgets.lock_flight import PARAMS, PRESETS
 NAME = "lock-flight"
 STRINGS = {
     "zh": {
+        "title": "匀速转动：欧拉角及其变化率",
         "sentence-gap": "",
         "start": "起始姿态（内旋 x-y′-z″，单位：度）",
         "angle-label": "θ{n}：{axis}",
@@ -54,6 +55,7 @@ STRINGS = {
         "python-hint": "作为脚本运行，它会算出 t 时刻的三个角和它们的变化率，用的是当前未经舍入的数值。",
     },
     "en": {
+        "title": "A turn at a constant angular velocity: the angles and their rates",
         "sentence-gap": " ",
         "start": "Start (intrinsic x-y′-z″, in degrees)",
         "angle-label": "θ{n}: {axis}",

@@ -47,6 +47,7 @@
 
     const copyLink = root.querySelector('[data-role="copy-link"]');
     const linkNote = root.querySelector('[data-role="link-note"]');
+    const linkURL = root.querySelector('[data-role="link-url"]');
     copyLink.hidden = false; // without this script it could do nothing, so the page hides it
     for (const nav of root.querySelectorAll(".gl-code > .md-code__nav")) nav.hidden = false; // the same for copying the code
     copyLink.addEventListener("click", async () => {
@@ -59,10 +60,11 @@
       }
       try {
         await navigator.clipboard.writeText(url.href);
-        linkNote.textContent = `${msg["link-copied"]} ${url.href}`;
+        linkNote.textContent = msg["link-copied"];
       } catch { // no clipboard (an insecure page, a refused permission): the reader copies it
-        linkNote.textContent = `${msg["link-manual"]} ${url.href}`;
+        linkNote.textContent = msg["link-manual"];
       }
+      linkURL.textContent = url.href;
     });
 
     return link;

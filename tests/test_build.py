@@ -27,6 +27,25 @@ def test_each_language_has_each_page(built, path):
     assert f'<html lang="{lang}"' in html
 
 
+SITE_NAMES = {"zh": "万向锁 · Gimbal Lock, live", "en": "Gimbal Lock, live"}  # mkdocs.yml's, by hand
+
+
+@pytest.mark.parametrize("path", PAGES + ["404.html"])
+def test_each_page_is_titled_and_previewed_with_its_title_description_and_language(built, path):
+    site, _ = built
+    html = (site / path).read_text(encoding="utf-8")
+    lang = "en" if path.startswith("en/") or path == "404.html" else "zh"  # 404.html: the last language built
+    title = re.search(r"<title>([^<]*)</title>", html).group(1)
+    meta = dict(re.findall(r'<meta (?:property|name)="((?:og|twitter):[a-z_:]+)" content="([^"]*)"', html))
+    description = re.search(r'<meta name="description" content="([^"]*)"', html).group(1)
+    home = path in ("index.html", "en/index.html", "404.html")
+    h1 = re.sub(r'<a class="headerlink".*?</a>|<[^>]+>', "", re.search(r"<h1[^>]*>(.*?)</h1>", html, re.S).group(1)).strip()
+    assert title == (SITE_NAMES[lang] if home else f"{h1} - {SITE_NAMES[lang]}"), path
+    assert meta == {"og:type": "website" if home else "article", "og:site_name": SITE_NAMES[lang], "og:title": title,
+                    "og:description": description, "og:locale": {"zh": "zh_CN", "en": "en_US"}[lang],
+                    "twitter:card": "summary"}, path
+
+
 @pytest.mark.parametrize("path", PAGES)
 def test_nothing_is_loaded_from_another_origin(built, path):
     site, _ = built

@@ -7,6 +7,11 @@ SAY_KEYS = ("snap-on", "snap-off", "agree-exact", "agree-shown", "agree-no", "nu
         "trace-locked", "trace-free")
 STRINGS = {
     "zh": {
+        "legend": "图例：",
+        "legend-z": "物体 z 轴的端点",
+        "legend-x": "物体 x 轴的端点",
+        "legend-now": "当前姿态",
+        "legend-back": "淡色：在球的背面",
         "title": "万向锁实验室：三个环与自由度",
         "sentence-gap": "",
         "angle-label": "{n}：{axis}",
@@ -52,6 +57,11 @@ STRINGS = {
         "trace-free": "z 轴描出一个绕世界 x 轴、半径为 |cos θ| 的圆：β 从不移动它，只有 α 能。",
     },
     "en": {
+        "legend": "Legend:",
+        "legend-z": "tips of the body z axis",
+        "legend-x": "tips of the body x axis",
+        "legend-now": "the current pose",
+        "legend-back": "faint: behind the sphere",
         "title": "Gimbal lock lab: three rings and their degrees of freedom",
         "sentence-gap": " ",
         "angle-label": "{n}: {axis}",

@@ -5,6 +5,11 @@ from widgets.interpolation import PRESETS
 NAME = "interpolation"
 STRINGS = {
     "zh": {
+        "legend": "图例：",
+        "legend-x": "物体 x 轴端点的路径",
+        "legend-y": "物体 y 轴端点的路径",
+        "legend-z": "物体 z 轴端点的路径",
+        "legend-back": "虚线、淡色：在球的背面",
         "title": "逐角线性插值与 slerp",
         "sentence-gap": "",
         "angle-label": "θ{n}：{axis}",
@@ -31,6 +36,11 @@ STRINGS = {
         "slerp-matrix": "{E}：slerp",
     },
     "en": {
+        "legend": "Legend:",
+        "legend-x": "path of the body x axis's tip",
+        "legend-y": "path of the body y axis's tip",
+        "legend-z": "path of the body z axis's tip",
+        "legend-back": "dashed and faint: behind the sphere",
         "title": "Angles interpolated one by one against slerp",
         "sentence-gap": " ",
         "angle-label": "θ{n}: {axis}",

@@ -80,3 +80,29 @@ def test_a_control_moved_while_python_starts_is_visibly_pending_then_followed(si
     page.wait_for_function("() => !document.querySelector('[data-widget=\"frame-explorer\"]').hasAttribute('data-pending')")
     assert matrices(widget) == expected_matrices({**START, "a1": 35.0})
     assert message.is_hidden()
+
+
+# The header's buttons' left edges, and whether Material's bundle has run (it takes away `no-js`).
+HEADER = """() => ({ bundle: !document.documentElement.classList.contains('no-js'),
+  search: document.querySelector('.md-search__inner').getBoundingClientRect().left,
+  palette: [...document.querySelectorAll('[data-md-component="palette"] label')].some(l => !l.hidden),
+  x: [...document.querySelectorAll('.md-header__inner > .md-header__option, .md-header__inner > label.md-header__button')]
+       .map(e => Math.round(e.getBoundingClientRect().left * 2) / 2) })"""
+
+
+@pytest.mark.parametrize("width", [375, 1280])  # a search button on a phone, a search field on a desktop
+@pytest.mark.parametrize("lang", ARTICLE)
+def test_the_headers_buttons_keep_their_places_while_materials_script_arrives(site, page, lang, width):
+    page.set_viewport_size({"width": width, "height": 800})
+    held = []
+    page.route("**/assets/javascripts/bundle.*.min.js", lambda route: held.append(route))
+    # The bundle is a script at the end of the body: the page is parsed and shown up to it, and waits.
+    page.goto(site.url + ("/" if lang == "zh" else "/en/"), wait_until="commit")
+    page.wait_for_function("() => document.querySelector('.md-footer')")
+    before = page.evaluate(HEADER)
+    assert held and not before["bundle"] and not before["palette"], before
+    held[0].continue_()
+    page.wait_for_function(f"() => ({HEADER})().palette")
+    after = page.evaluate(HEADER)
+    assert after["bundle"] and len(after["x"]) >= 3 and after["x"] == before["x"], (before, after)
+    assert width < 1000 or after["search"] == before["search"], (before, after)  # the field, where it was kept

@@ -21,7 +21,9 @@ def browser_context_args(browser_context_args):
 # Each widget's box and each of its visible controls' boxes, and the page's scroll width.
 BOXES = """() => { """ + VISIBLE + """
   const box = e => { const b = e.getBoundingClientRect(); return {x: b.x, width: b.width, height: b.height}; };
-  return {scrollWidth: document.documentElement.scrollWidth,
+  const dot = document.querySelector('[data-role="engine"][data-state="ready"]');
+  return {scrollWidth: document.documentElement.scrollWidth, dot: dot && box(dot),
+    column: box(document.querySelector('.md-content__inner')),
     widgets: [...document.querySelectorAll('[data-widget]')].map(w => ({name: w.dataset.widget, box: box(w),
       controls: [...w.querySelectorAll('input, select, button')].filter(visible).map(c => ({html: c.outerHTML.slice(0, 70), box: box(c)}))}))};
 }"""
@@ -66,6 +68,14 @@ def test_every_widget_fits_a_375px_screen(seen):
                 c = control["box"]
                 assert c["x"] >= 0 and c["x"] + c["width"] <= WIDTH + 0.5, control["html"]
         assert shown["png"][:8] == b"\x89PNG\r\n\x1a\n" and len(shown["png"]) > 50_000
+
+
+def test_the_live_engines_dot_lies_in_the_margin_beside_the_column_over_no_widget(seen):
+    for shown in seen[1]:
+        dot, column = shown["dot"], shown["column"]
+        assert dot and dot["width"] >= 8, shown["where"]  # still a dot a reader sees
+        assert column["x"] + column["width"] <= dot["x"] and dot["x"] + dot["width"] <= WIDTH, (shown["where"], dot, column)
+        assert all(w["box"]["x"] + w["box"]["width"] <= dot["x"] for w in shown["widgets"]), shown["where"]
 
 
 def test_every_widget_control_is_large_enough_to_touch(seen):

@@ -1,6 +1,7 @@
-"""A control never moves under the reader's pointer or finger: stepping a figure, or crossing the
-extrinsic lock's snap band, changes the sentences above the buttons and the figure, and each line
-keeps the height of its tallest message, so neither the buttons nor the figure move. Both
+"""A control never moves under the reader's pointer or finger: stepping a figure, crossing the
+extrinsic lock's snap band or refusing a typed value changes the sentences above the buttons and
+the figure, and each line keeps the height of its tallest message (the message line its own), so
+neither the buttons nor the figure move. Both
 languages, on a 375 px phone and at 1280 px."""
 import pytest
 
@@ -48,7 +49,7 @@ def test_stepping_a_figure_moves_neither_its_buttons_nor_its_figure(site, page, 
 
 
 @pytest.mark.parametrize("lang", ARTICLE)
-def test_crossing_the_snap_band_does_not_move_the_extrinsic_figure(site, page, lang):
+def test_crossing_the_snap_band_or_a_refused_value_does_not_move_the_extrinsic_figure(site, page, lang):
     site.open(ARTICLE[lang])
     widget = page.locator('[data-widget="extrinsic-lock"]')
     widget.scroll_into_view_if_needed()
@@ -58,4 +59,13 @@ def test_crossing_the_snap_band_does_not_move_the_extrinsic_figure(site, page, l
         fill(page, widget, "a2", a2)
         settle(page)
         assert (verdict.text_content() == locked) == is_locked, a2
+        assert widget.evaluate(BOXES) == where, f"a2 = {a2}"
+    message = widget.locator('[data-role="message"]')
+    for a2, refused in (("abc", True), ("200", True), ("30", False)):  # a refusal, said and taken back
+        field = widget.locator('input[type="number"][name="a2"]')
+        field.fill("")
+        field.press_sequentially(a2)
+        field.blur()
+        settle(page)
+        assert message.is_visible() == refused, a2
         assert widget.evaluate(BOXES) == where, f"a2 = {a2}"

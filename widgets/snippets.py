@@ -55,7 +55,7 @@ COMMENTS = {
         "cs-full": "# 两次旋转都做完时：内旋 x–y′ 等于外旋 y–x，即 Rx(a1) Ry(a2)。",
         "er-head": "# 由四元数求欧拉角：顺序 {order}，{frame}。四元数的实部在前（qw），可以不是单位长度。",
         "er-values": "# 页面上的四元数分量，未经舍入。",
-        "printed": "# 打印的写法与页面相同：保留四位小数，0 不写成 −0。",
+        "printed": "# 打印的写法与页面上的矩阵相同：保留四位小数，0 不写成 -0。",
         "er-quat": "# scipy 的四元数实部在后：[qx, qy, qz, qw]；from_quat 会先把它归一化。",
         "er-angles": ("# 按施加顺序的三个角（度），即页面上的解 1。万向锁处 scipy 会发出警告，\n"
                       "# 并把第三个角设为 0，本页也是这样选的。"),
@@ -89,7 +89,7 @@ COMMENTS = {
         "cs-full": "# With both rotations done: intrinsic x–y′ equals extrinsic y–x, that is Rx(a1) Ry(a2).",
         "er-head": "# Euler angles from a quaternion: order {order}, {frame}. The quaternion is scalar first (qw), of any length.",
         "er-values": "# The quaternion's components on the page, unrounded.",
-        "printed": "# Printed as the page writes numbers: four decimals, and 0 never as -0.",
+        "printed": "# Printed as the page writes its matrices: four decimals, and 0 never as -0.",
         "er-quat": "# scipy's quaternions are scalar last: [qx, qy, qz, qw]; from_quat normalises it first.",
         "er-angles": ("# The three angles in the order applied (degrees): solution 1 on the page. At the lock scipy\n"
                       "# warns and sets the third angle to 0, which is the page's choice too."),

@@ -149,14 +149,16 @@ BAD = {
     "pasted NaN": ("paste", "NaN", "input-bad", 30.0),
     "pasted Infinity": ("paste", "Infinity", "input-bad", 30.0),
     "pasted -Infinity": ("paste", "-Infinity", "input-bad", 30.0),
-    "pasted 1e999": ("paste", "1e999", "input-bad", 30.0),
+    "pasted 1e999": ("paste", "1e999", "input-unreadable", 30.0),  # a number, but past any double
+    "typed 1e309": ("type", "1e309", "input-unreadable", 30.0),
+    "typed 1e308": ("type", "1e308", "input-range", 30.0),  # the largest power of ten a double holds
     "out of range": ("fill", "200", "input-range", 30.0),
     "below range": ("fill", "-180.5", "input-range", 30.0),
     "typed spaces": ("type", "   ", "input-bad", 30.0),
-    "typed +": ("type", "+", "input-bad", 30.0),
-    "typed --5": ("type", "--5", "input-bad", 30.0),
+    "typed +": ("type", "+", "input-unreadable", 30.0),
+    "typed --5": ("type", "--5", "input-unreadable", 30.0),
     "pasted 0x10": ("paste", "0x10", "input-bad", 30.0),
-    "pasted 10 kB of digits": ("paste", "1" * 10_000, "input-bad", 30.0),
+    "pasted 10 kB of digits": ("paste", "1" * 10_000, "input-unreadable", 30.0),
     "pasted 10 kB of text": ("paste", "gimbal " * 1500, "input-bad", 30.0),
     # Accepted: full-width digits are the digits the reader meant; 1e-400 is 0 in floating point.
     "pasted full-width 45": ("paste", "４５", None, 45.0),

@@ -86,14 +86,47 @@ def test_body_axes_describe_the_columns_of_e_to_2_decimals(a):
         assert "-0.00" not in said[f"q-dir-{axis}"]  # no negative zero
 
 
-def test_the_world_axes_and_their_labels_are_where_the_camera_puts_them():
+def test_the_world_axes_are_where_the_camera_puts_them():
     svg = figure(np.eye(3), 35.0, 20.0)
     for i, axis in enumerate("xyz"):
         unit = np.eye(3)[i]
         assert ends(svg[f"world-{axis}"]) == pytest.approx(segment_of(-1.25 * unit, 1.25 * unit, 35.0, 20.0), abs=PX)
-        x, y, _ = to_svg([1.36 * unit], 35.0, 20.0)[0]
-        assert (float(svg[f"world-{axis}-label"]["x"]), float(svg[f"world-{axis}-label"]["y"])) == pytest.approx(
-            (x, y), abs=PX)
+
+
+GAP = 20.0  # the least distance between a world axis's label and a body axis's, in SVG units
+
+
+@settings(deadline=None)
+@given(a=st.tuples(deg, deg, deg), az=deg, el=st.floats(-90, 90))
+def test_a_world_label_lies_past_its_axis_end_on_the_drawn_axis_and_clear_of_every_body_label(a, az, el):
+    e = rotation("XYZ", a)
+    svg = figure(e, az, el)
+    centre = to_svg([np.zeros(3)], az, el)[0, :2]
+    body = to_svg(1.13 * e.T, az, el)[:, :2]
+    for i, axis in enumerate("xyz"):
+        end = to_svg([1.36 * np.eye(3)[i]], az, el)[0, :2]
+        label = np.array([float(svg[f"world-{axis}-label"]["x"]), float(svg[f"world-{axis}-label"]["y"])])
+        gaps = np.hypot(*(body - label).T)
+        assert gaps.min() >= GAP - PX
+        if np.hypot(*(body - end).T).min() >= GAP:  # clear already: where the camera puts it
+            assert label == pytest.approx(end, abs=PX)
+            continue
+        ray, out = end - centre, label - centre
+        assume(np.hypot(*ray) > 1.0)  # an axis seen end on has no direction to move along
+        assert abs(ray[0] * out[1] - ray[1] * out[0]) / np.hypot(*ray) <= 2 * PX  # on the axis as drawn (each coordinate rounded)
+        assert out @ ray / np.hypot(*ray) >= np.hypot(*ray) - PX  # past its end, never inward
+        assert np.isclose(gaps, GAP, atol=2 * PX).any()  # moved no further than it had to
+
+
+def test_at_the_lock_the_world_x_label_moves_off_the_body_z_label_that_lies_on_it():
+    # Intrinsic x-y-z at a2 = 90° puts the body z axis on world +x: E's third column is (1, 0, 0).
+    e = rotation("XYZ", (30.0, 90.0, 20.0))
+    assert e[:, 2] == pytest.approx([1.0, 0.0, 0.0], abs=1e-12)
+    svg = figure(e, 35.0, 20.0)
+    body_z = to_svg([1.13 * e[:, 2]], 35.0, 20.0)[0, :2]
+    world_x = np.array([float(svg["world-x-label"]["x"]), float(svg["world-x-label"]["y"])])
+    assert np.hypot(*(to_svg([[1.36, 0, 0]], 35.0, 20.0)[0, :2] - body_z)) < GAP  # would have touched
+    assert np.hypot(*(world_x - body_z)) == pytest.approx(GAP, abs=PX)
 
 
 def test_a_body_axis_on_the_rim_is_drawn_solid():

@@ -15,14 +15,36 @@ _FACES = (
 )
 
 
+# Least distance, in SVG units, between the centres of a world axis's label and a body axis's.
+LABEL_GAP = 20.0
+
+
+def world_label(view: View, unit: np.ndarray, body_labels: np.ndarray) -> dict:
+    """Where a world axis's label goes: past the axis's end, moved on along the axis as drawn until
+    it is LABEL_GAP from every body axis's label (a body axis on a world axis, as at the lock,
+    would put one label on the other)."""
+    (cx, cy, _), (x, y, _) = view.project([np.zeros(3), 1.36 * unit])
+    centre, start = np.array([cx, cy]), np.array([x, y])
+    reach = float(np.hypot(*(start - centre)))
+    ray = (start - centre) / reach if reach > 1e-9 else np.array([0.0, -1.0])  # seen end on: up
+    t = reach
+    for along, off in sorted(((float((b - centre) @ ray), b - centre) for b in body_labels), key=lambda c: c[0]):
+        across = float(np.hypot(*(off - along * ray)))
+        if across < LABEL_GAP and abs(t - along) < np.sqrt(LABEL_GAP ** 2 - across ** 2):
+            t = along + np.sqrt(LABEL_GAP ** 2 - across ** 2)
+    x, y = centre + t * ray
+    return {"x": fmt(x, 2), "y": fmt(y, 2)}
+
+
 def figure(e: np.ndarray, az: float, el: float, prefix: str = "") -> dict:
     """SVG attributes of world axes, body axes and the box rotated by E, keys led by `prefix`."""
     view = View(az, el)
     svg = {}
+    body_labels = view.project(1.13 * e.T)[:, :2]
     for i, axis in enumerate("xyz"):
         unit = np.eye(3)[i]
         svg[f"{prefix}world-{axis}"] = view.segment(-1.25 * unit, 1.25 * unit)
-        svg[f"{prefix}world-{axis}-label"] = view.point(1.36 * unit)
+        svg[f"{prefix}world-{axis}-label"] = world_label(view, unit, body_labels)
         tip = e[:, i]
         away = view.project([tip])[0, 2] < 0
         svg[f"{prefix}body-{axis}"] = {**view.segment(np.zeros(3), tip),

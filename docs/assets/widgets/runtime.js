@@ -390,11 +390,13 @@
     check(angle) {
       const raw = angle.number.value;
       let problem = null;
-      if (angle.number.validity.badInput) problem = this.msg["input-bad"];
+      // The browser hides a text it cannot read from script ("--5", or "1e999", which overflows):
+      // what is said must hold for a number too long to hold as well as for one mistyped.
+      if (angle.number.validity.badInput) problem = this.msg["input-unreadable"];
       else if (raw.trim() === "") problem = this.msg[angle.number.dataset.sayEmpty || "input-empty"];
       else {
         const value = Number(raw);
-        if (!Number.isFinite(value)) problem = this.msg["input-bad"];
+        if (!Number.isFinite(value)) problem = this.msg["input-unreadable"];
         else if (value < angle.lo || value > angle.hi) {
           problem = this.msg[angle.number.dataset.sayRange || "input-range"].replace("{lo}", angle.lo).replace("{hi}", angle.hi);
         } else {

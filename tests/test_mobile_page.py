@@ -1,5 +1,6 @@
 """On a 375 px wide phone every widget fits: no horizontal page scroll, controls reachable and
-large enough to touch (a snippet's copy button too, above its code), a stepper's buttons on one row."""
+large enough to touch (a snippet's copy button too, above its code), a stepper's buttons on one row,
+and the figures meant to be compared side by side."""
 from urllib.parse import urlparse
 
 import pytest
@@ -40,6 +41,18 @@ CODE_BUTTONS = """() => [...document.querySelectorAll('.gl-code')].map(pre => {
 })"""
 
 
+# The figures meant to be compared (the two products, linear against slerp): each figure's box, the
+# height its labels are drawn at on screen, and the time slider's top where the widget has one.
+COMPARED = """() => [...document.querySelectorAll('.gl-compare')].map(pair => ({
+  widget: pair.closest('[data-widget]').dataset.widget,
+  figures: [...pair.querySelectorAll('svg.gl-figure')].map(svg => {
+    const b = svg.getBoundingClientRect();
+    return {left: b.left, right: b.right, top: b.top, bottom: b.bottom,
+      labels: [...svg.querySelectorAll('text.gl-body-label')].map(t => t.getBoundingClientRect().height)}; }),
+  slider: pair.closest('[data-widget]').querySelector('input[type="range"][name="t"]')?.getBoundingClientRect().top ?? null,
+}))"""
+
+
 @pytest.fixture(scope="module", params=list(ARTICLE))
 def seen(request, visit):
     """(lang, each page with widgets as laid out at 375 px, every block shown): each such page is
@@ -53,6 +66,7 @@ def seen(request, visit):
         shot = ROOT / "test-results" / f"mobile-{where}-{lang}.png"
         shot.parent.mkdir(exist_ok=True)
         return {"where": where, **page.evaluate(BOXES), "code": page.evaluate(CODE_BUTTONS),
+                "compared": page.evaluate(COMPARED),
                 "png": page.screenshot(path=str(shot), full_page=True)}
 
     return lang, list(visit([PAGES[where][lang] for where in WIDGET_PAGES], read).values())
@@ -76,6 +90,19 @@ def test_the_live_engines_dot_lies_in_the_margin_beside_the_column_over_no_widge
         assert dot and dot["width"] >= 8, shown["where"]  # still a dot a reader sees
         assert column["x"] + column["width"] <= dot["x"] and dot["x"] + dot["width"] <= WIDTH, (shown["where"], dot, column)
         assert all(w["box"]["x"] + w["box"]["width"] <= dot["x"] for w in shown["widgets"]), shown["where"]
+
+
+def test_figures_meant_to_be_compared_stay_side_by_side_at_a_size_to_read(seen):
+    pairs = [pair for shown in seen[1] for pair in shown["compared"]]
+    assert sorted(pair["widget"] for pair in pairs) == ["commutativity", "interpolation"]
+    for pair in pairs:
+        first, second = pair["figures"]
+        assert abs(first["top"] - second["top"]) <= 1 and first["right"] <= second["left"], pair["widget"]
+        assert second["right"] <= WIDTH and first["left"] >= 0, pair["widget"]
+        assert min(first["labels"] + second["labels"]) >= 12, pair["widget"]  # px on screen, as at full size
+        if pair["slider"] is not None:  # the time slider and both figures on one screen of the phone
+            assert first["bottom"] - pair["slider"] <= 812 - 100, pair["widget"]
+    assert [pair["slider"] is not None for pair in pairs if pair["widget"] == "interpolation"] == [True]
 
 
 def test_every_widget_control_is_large_enough_to_touch(seen):

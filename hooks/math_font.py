@@ -9,6 +9,10 @@ mathvariant) and the sans-serif ones of \\mathsf. With them go the glyphs the fo
 builds on: larger sizes and the pieces of stretched brackets, which fontTools' subsetter keeps
 by closure. tests/test_math_font.py checks that every
 character of every built formula is in the subset.
+
+The widgets' matrix readouts get a font of their own from the same source: its digits, point and
+space, with the hyphen-minus drawn as the minus sign (U+2212), as in the typeset matrices, while
+the text stays ASCII, so that a copied cell still reads as a number in Python.
 """
 from pathlib import Path
 
@@ -43,5 +47,26 @@ def write_math_font(source: Path, dest: Path):
     subsetter = subset.Subsetter(options)
     subsetter.populate(unicodes=kept_characters())
     subsetter.subset(font)
+    font.flavor = "woff2"
+    font.save(dest)
+
+
+READOUT_CHARACTERS = "0123456789.- "
+
+
+def write_readout_font(source: Path, dest: Path):
+    """The readouts' font at `dest`: READOUT_CHARACTERS of `source`, '-' drawn as '−'."""
+    font = TTFont(source, recalcTimestamp=False)
+    options = subset.Options()
+    options.name_IDs = ["*"]
+    options.notdef_outline = True
+    options.flavor = "woff2"
+    subsetter = subset.Subsetter(options)
+    subsetter.populate(unicodes=[ord(c) for c in READOUT_CHARACTERS] + [0x2212])
+    subsetter.subset(font)
+    for table in font["cmap"].tables:
+        if table.isUnicode():
+            table.cmap[ord("-")] = table.cmap[0x2212]
+            del table.cmap[0x2212]
     font.flavor = "woff2"
     font.save(dest)

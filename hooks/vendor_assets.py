@@ -79,13 +79,14 @@ def write_widgets_zip(dest: Path):
 
 
 def write_math_assets(math: Path):
-    """Temml's stylesheet and its one font (script capitals), the subset math font, the caption
-    italic, and their licences."""
+    """Temml's stylesheet and its one font (script capitals), the subset math font, the readouts'
+    font, the caption italic, and their licences."""
     math.mkdir(parents=True, exist_ok=True)
     shutil.copy2(require(TEMML / "dist" / "Temml-Local.css"), math / "temml.css")
     shutil.copy2(require(TEMML / "dist" / "Temml.woff2"), math / "Temml.woff2")
     shutil.copy2(require(TEMML / "LICENSE"), math / "temml-LICENSE.txt")
     math_font.write_math_font(require(math_font.MATH_FONT), math / "stix-two-math.woff2")
+    math_font.write_readout_font(require(math_font.MATH_FONT), math / "stix-two-readout.woff2")
     for name, source in math_font.TEXT_ITALIC.items():
         shutil.copy2(require(source), math / name)
     for family in ("stix-two-math", "stix-two-text"):

@@ -5,6 +5,7 @@ import html
 import re
 from pathlib import Path
 
+from fontTools.pens.recordingPen import RecordingPen
 from fontTools.ttLib import TTFont
 
 from hooks import math_font
@@ -68,3 +69,20 @@ def test_the_subset_is_the_same_bytes_on_every_build(built, tmp_path):
     math_font.write_math_font(math_font.MATH_FONT, again)
     site, _ = built
     assert again.read_bytes() == (site / "assets" / "math" / "stix-two-math.woff2").read_bytes()
+
+
+def outline(font: TTFont, code: int):
+    """The drawing and the advance of the glyph `font` shows for the character `code`."""
+    glyph = font.getGlyphSet()[font.getBestCmap()[code]]
+    pen = RecordingPen()
+    glyph.draw(pen)
+    return pen.value, glyph.width
+
+
+def test_the_readouts_font_draws_a_hyphen_as_the_source_fonts_minus_sign_and_the_digits_as_they_are(built):
+    site, _ = built
+    readout, source = TTFont(site / "assets" / "math" / "stix-two-readout.woff2"), TTFont(math_font.MATH_FONT)
+    assert sorted(readout.getBestCmap()) == sorted(map(ord, "0123456789.- "))
+    assert outline(readout, ord("-")) == outline(source, 0x2212) != outline(source, ord("-"))
+    for c in "0123456789. ":
+        assert outline(readout, ord(c)) == outline(source, ord(c)), c

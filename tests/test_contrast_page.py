@@ -130,3 +130,15 @@ def test_the_snippets_copy_button_can_be_seen_at_rest_hovered_and_focused(site, 
     page.keyboard.press("Tab")
     assert page.evaluate("() => document.activeElement.matches('.md-code__button')")
     assert contrast(button) >= GRAPHIC, "focused"
+
+
+@pytest.mark.parametrize("lang", ARTICLE)
+def test_each_colour_of_a_coloured_program_is_readable_on_the_code_background(site, page, lang, scheme):
+    open_article(site, page, lang, scheme)
+    snippet = page.locator(".gl-widget details.gl-python").first
+    snippet.locator("summary").click()
+    code = snippet.locator('code[data-code="python"]')
+    classes = code.evaluate("c => [...new Set([...c.querySelectorAll('span')].map(s => s.className))]")
+    assert {"c1", "kn", "k", "s2", "mf", "sd"} <= set(classes), classes  # a comment, words, strings, numbers
+    low = {cls: round(contrast(code.locator(f"span.{cls}").first), 2) for cls in classes}
+    assert {cls: r for cls, r in low.items() if r < TEXT} == {}, low

@@ -212,6 +212,14 @@ def test_the_snippet_follows_the_controls_live(site, lang):
     ns = run_snippet(widget)
     assert np.abs(ns["E"] - oracle(state)["E"]).max() <= 1e-12
     assert ns["a2"] == 0.1
+    # The new program is coloured as the first was: its number, its words and its comments are
+    # spans of Material's classes, in colours other than the code's own.
+    code = widget.locator('code[data-code="python"]')
+    assert "0.1" in code.locator("span.mf").all_text_contents()
+    assert code.locator("span.kn").first.text_content() == "import"
+    assert code.locator("span.c1").first.text_content().startswith("# ")
+    colours = code.evaluate("c => [c, c.querySelector('.c1'), c.querySelector('.kn'), c.querySelector('.mf')].map(e => getComputedStyle(e).color)")
+    assert len(set(colours)) == 4, colours
 
 
 def test_without_javascript_the_snippet_is_prerendered_and_copy_link_is_hidden(browser, site, lang):
@@ -225,6 +233,7 @@ def test_without_javascript_the_snippet_is_prerendered_and_copy_link_is_hidden(b
         widget.locator("details.gl-python > summary").click()
         assert widget.locator('code[data-code="python"]').is_visible()
         assert widget.locator(".gl-code .md-code__button").is_hidden()  # nor could copying the code
+        assert widget.locator('code[data-code="python"] span.kn').first.text_content() == "import"  # coloured at build
         ns = run_snippet(widget)
         assert np.abs(ns["E"] - oracle(START)["E"]).max() <= 1e-12
     finally:

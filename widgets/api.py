@@ -3,6 +3,7 @@ import importlib
 import os
 import pkgutil
 
+from . import highlight
 from .params import ParamError, validate
 
 
@@ -25,6 +26,8 @@ def call(name: str, params: dict) -> dict:
         return {"error": {"code": "unknown-widget", "param": "", "value": str(name)}}
     # render() may refuse a combination that each parameter alone allows (a zero quaternion).
     try:
-        return WIDGETS[name].render(**validate(WIDGETS[name].PARAMS, dict(params)))
+        data = WIDGETS[name].render(**validate(WIDGETS[name].PARAMS, dict(params)))
     except ParamError as err:
         return {"error": {"code": err.code, "param": err.param, "value": str(err.value)}}
+    pieces = highlight.of(data)  # its programs, cut for colouring
+    return {**data, "pieces": pieces} if pieces else data

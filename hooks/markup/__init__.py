@@ -13,6 +13,7 @@ from pathlib import Path
 from jinja2 import Environment, FileSystemLoader, StrictUndefined
 from markupsafe import Markup, escape
 
+from widgets import highlight
 from widgets.rotations import FRAMES, PROPER_EULER, TAIT_BRYAN
 
 from ..strings import ENGINE_KEYS, RUNTIME_KEYS, STRINGS
@@ -68,7 +69,7 @@ def render(name: str, params: dict, data: dict, spec: dict, lang: str, uid: str)
     module = MODULES[name]
     t = {**STRINGS[lang], **module.STRINGS[lang]}
     shared = {"name": name, "t": t, "uid": uid, "lang": lang, "params": params, "data": data, "spec": spec,
-              "say_keys": getattr(module, "SAY_KEYS", ())}
+              "say_keys": getattr(module, "SAY_KEYS", ()), "cut": highlight.of(data)}
     if "az" in params:
         shared["camera"] = {"data-az": f"{params['az']:g}", "data-el": f"{params['el']:g}"}
     derived = getattr(module, "context", None)

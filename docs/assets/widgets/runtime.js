@@ -518,11 +518,16 @@
       for (const [key, value] of Object.entries(data.text || {})) {
         for (const el of this.texts.get(key) || []) el.textContent = value;
       }
-      for (const [key, byLang] of Object.entries(data.code || {})) {
-        for (const el of this.codes.get(key) || []) el.textContent = byLang[this.lang];
-      }
-      for (const [key, byLang] of Object.entries(data.snippets || {})) {
-        for (const el of this.snippets.get(key) || []) el.textContent = byLang[this.lang];
+      // A program comes cut into coloured pieces (widgets/highlight.py), each a span of its class.
+      for (const [group, els] of [["code", this.codes], ["snippets", this.snippets]]) {
+        for (const [key, byLang] of Object.entries(data.pieces?.[group] || {})) {
+          const pieces = byLang[this.lang];
+          for (const el of els.get(key) || []) {
+            if (el.textContent === pieces.map(([, text]) => text).join("")) continue;
+            el.replaceChildren(...pieces.map(([cls, text]) =>
+              cls ? Object.assign(document.createElement("span"), {className: cls, textContent: text}) : text));
+          }
+        }
       }
       for (const [attr, value] of Object.entries(data.root || {})) this.root.setAttribute(attr, value);
       this.fillFields(data.inputs || {});

@@ -1,5 +1,6 @@
 """Replace `<!-- md:widget NAME key=value ... -->` with the widget, prerendered in CPython,
-and load the widget runtime on the pages that have one.
+and load the widget runtime on the pages that have one; `<!-- md:picture NAME key=value ... -->`
+with a still picture of one of its figures, drawn in CPython, which loads nothing.
 
 An unknown widget, parameter or value fails the build, naming the page. Each widget gets an
 `id` that a link may name (`?<id>.<param>=<value>`, `#<id>`): `id=...` in the shortcode, else
@@ -16,6 +17,7 @@ from widgets import api
 from widgets.params import ParamError, validate
 
 SHORTCODE = re.compile(r"<!-- md:widget ([a-z-]+)((?: [a-z0-9]+=[^\s]+)*) -->")
+PICTURE = re.compile(r"<!-- md:picture ([a-z-]+)((?: [a-z0-9]+=[^\s]+)*) -->")
 RUNTIME = "assets/widgets/runtime.js"
 WORKER = "assets/widgets/worker.js"
 STATE = "assets/widgets/state.js"
@@ -66,6 +68,22 @@ def render(match, lang: str, counts: dict, taken: set, where: str) -> str:
     return markup.render(name, params, data, spec, lang, uid)
 
 
+def picture(match, lang: str, taken: set, where: str) -> str:
+    name, raw = match.group(1), match.group(2)
+    if name not in api.WIDGETS or not markup.has_picture(name):
+        raise PluginError(f"{where}: no picture of {name!r} in {match.group(0)!r}")
+    uid = f"{name}-picture"
+    if uid in taken:
+        raise PluginError(f"{where}: a second picture of {name!r}: a page has one of each")
+    taken.add(uid)
+    spec = api.WIDGETS[name].PARAMS
+    try:
+        params = validate(spec, dict(pair.split("=", 1) for pair in raw.split()))
+    except ParamError as err:
+        raise PluginError(f"{where}: picture {name!r}: {err.code} {err.param}={err.value!r}") from err
+    return markup.render(name, params, api.WIDGETS[name].render(**params), spec, lang, uid, "picture-{}.html")
+
+
 def on_page_content(html, page, config, files):
     lang = page_language(page, config)
     counts = {}
@@ -77,6 +95,7 @@ def on_page_content(html, page, config, files):
         status = "" if counts else markup.engine_status(lang)
         return status + render(match, lang, counts, taken, page.file.src_uri)
 
+    html = PICTURE.sub(lambda match: picture(match, lang, taken, page.file.src_uri), html)
     return SHORTCODE.sub(widget, html)
 
 
@@ -85,6 +104,8 @@ def on_page_markdown(markdown, page, config, files):
     for line in markdown.splitlines():
         if "md:widget" in line and line.strip().startswith("<!--") and not SHORTCODE.search(line):
             raise PluginError(f"{page.file.src_uri}: malformed widget shortcode {line.strip()!r}")
+        if "md:picture" in line and line.strip().startswith("<!--") and not PICTURE.search(line):
+            raise PluginError(f"{page.file.src_uri}: malformed picture shortcode {line.strip()!r}")
     return markdown
 
 

@@ -88,6 +88,11 @@ def test_two_widgets_on_a_page_get_distinct_ids():
      "article.zh.md: widget 'frame-explorer': unknown-value order='xxz'"),
     # Only the first `=` parts a pair: the rest belongs to the value.
     ("<!-- md:widget frame-explorer a1=1=2 -->", "article.zh.md: widget 'frame-explorer': not-a-number a1='1=2'"),
+    # A picture: only of a widget that has one, with parameters it takes, one of each kind a page.
+    ("<!-- md:picture frame-explorer -->", "article.zh.md: no picture of 'frame-explorer' in '<!-- md:picture frame-explorer -->'"),
+    ("<!-- md:picture gimbal-lock-lab theta=200 -->", "article.zh.md: picture 'gimbal-lock-lab': out-of-range theta=200.0"),
+    ("<!-- md:picture gimbal-lock-lab -->\n<!-- md:picture gimbal-lock-lab -->",
+     "article.zh.md: a second picture of 'gimbal-lock-lab': a page has one of each"),
 ])
 def test_bad_shortcodes_fail_the_build_naming_the_page_and_what_is_wrong(code, message):
     with pytest.raises(PluginError) as err:
@@ -106,6 +111,8 @@ def test_markdown_without_a_malformed_shortcode_passes_unchanged(markdown):
 def test_malformed_shortcode_fails_instead_of_vanishing():
     with pytest.raises(PluginError, match="malformed widget shortcode"):
         widget_shortcodes.on_page_markdown("<!-- md:widget frame-explorer a1 = 3 -->", page(), None, None)
+    with pytest.raises(PluginError, match="malformed picture shortcode"):
+        widget_shortcodes.on_page_markdown("<!-- md:picture gimbal-lock-lab theta = 3 -->", page(), None, None)
 
 
 @pytest.fixture

@@ -65,7 +65,8 @@ def _load() -> dict:
 MODULES = _load()
 
 
-def render(name: str, params: dict, data: dict, spec: dict, lang: str, uid: str) -> str:
+def render(name: str, params: dict, data: dict, spec: dict, lang: str, uid: str, template: str = "{}.html") -> str:
+    """The widget's HTML; with `template` "picture-{}.html", its still picture (see picture())."""
     module = MODULES[name]
     t = {**STRINGS[lang], **module.STRINGS[lang]}
     shared = {"name": name, "t": t, "uid": uid, "lang": lang, "params": params, "data": data, "spec": spec,
@@ -74,7 +75,13 @@ def render(name: str, params: dict, data: dict, spec: dict, lang: str, uid: str)
         shared["camera"] = {"data-az": f"{params['az']:g}", "data-el": f"{params['el']:g}"}
     derived = getattr(module, "context", None)
     context = {**shared, **(derived(params, data, spec, t) if derived else {})}
-    return ENV.get_template(f"{name}.html").render(context)
+    return ENV.get_template(template.format(name)).render(context)
+
+
+def has_picture(name: str) -> bool:
+    """Whether the widget has a still picture: one of its figures, drawn at build time, that no
+    script updates, for a page that has no widget (the home page)."""
+    return (TEMPLATES / f"picture-{name}.html").exists()
 
 
 def engine_status(lang: str) -> str:

@@ -40,6 +40,8 @@ STRINGS = {
                        "小圆点标出下一根轴固定在这个环上的位置；转轴重合的两个环用粗线画出。",
         "rings-locked": "外环（轴 x）与内环（轴 z″）的转轴重合，两个环落在同一平面内，图中用粗线标出。",
         "rings-free": "三个环的转轴指向三个不同的方向。",
+        "picture-caption": "θ = 90° 时，外环与内环（粗线）绕同一根轴转动：三个环，只剩两个转动方向。{lab}",
+        "picture-link": "到文章的万向锁实验室里亲手转动它们。",
         "dof-head": "自由度计",
         "dof-intro": "雅可比矩阵 J 的三列，是每个角以单位速率转动时物体的角速度（世界坐标）："
                      "{wa} = x，{wt} = y′，{wb} = z″。它的秩就是此刻还能独立转动的方向数。",
@@ -94,6 +96,8 @@ STRINGS = {
         "rings-locked": "The outer ring (axis x) and the inner ring (axis z″) share one axis and lie in one plane; "
                         "both are drawn thick.",
         "rings-free": "The three ring axes point in three different directions.",
+        "picture-caption": "At θ = 90° the outer and the inner ring (drawn thick) turn about one axis: three rings, two directions to turn in. {lab}",
+        "picture-link": "Turn them yourself in the article's gimbal lock lab.",
         "dof-head": "Degree-of-freedom meter",
         "dof-intro": "The Jacobian J has as its columns the body's angular velocity, in world coordinates, when each "
                      "angle turns at unit rate: {wa} = x, {wt} = y′, {wb} = z″. Its rank is the number of independent "

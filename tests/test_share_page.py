@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
+from hooks.markup import frame_explorer
 from tests.conftest import wait_state
 from tests.pages import ARTICLE, matrices, messages, read, settle
 from widgets.rotations import SEQUENCES
@@ -148,6 +149,15 @@ def test_copy_link_round_trip_opens_the_same_numbers_in_a_new_tab_and_without_a_
     copied = page.evaluate("() => navigator.clipboard.readText()")
     assert copied == site.url + ARTICLE[lang] + (
         f"?{ID}.order=zyz&{ID}.frame=extrinsic&{ID}.a1=-12.5&{ID}.a3=16&{ID}.az=40#{ID}")
+    # Pasted as HTML, the link is titled by the widget's title and the page's.
+    pasted = page.evaluate("""async () => {
+      const [item] = await navigator.clipboard.read();
+      const html = await (await item.getType('text/html')).text();
+      const a = new DOMParser().parseFromString(html, 'text/html').querySelector('a');
+      return {href: a.href, text: a.textContent, types: item.types};
+    }""")
+    assert pasted["href"] == copied and "text/plain" in pasted["types"]
+    assert pasted["text"] == f"{frame_explorer.STRINGS[lang]['title']} · {page.title()}"
     # A screen reader hears the sentence alone; the address is shown beside it, out of any live region.
     assert note.text_content() == messages("frame-explorer", lang)["link-copied"]
     shown = widget.locator('[data-role="link-url"]')

@@ -59,7 +59,15 @@
         if (typeof search === "string") url.search = search;
       }
       try {
-        await navigator.clipboard.writeText(url.href);
+        if (typeof ClipboardItem === "function") {
+          // Pasted where HTML is kept (a document, a mail), the link is titled by the widget and its page.
+          const named = root.querySelector(".gl-title") || root.querySelector("figcaption > strong");
+          const anchor = Object.assign(document.createElement("a"), {
+            href: url.href, textContent: [named?.textContent.replace(/[.。]$/, ""), document.title].filter(Boolean).join(" · ")});
+          await navigator.clipboard.write([new ClipboardItem({
+            "text/plain": new Blob([url.href], {type: "text/plain"}),
+            "text/html": new Blob([anchor.outerHTML], {type: "text/html"})})]);
+        } else await navigator.clipboard.writeText(url.href);
         linkNote.textContent = msg["link-copied"];
       } catch { // no clipboard (an insecure page, a refused permission): the reader copies it
         linkNote.textContent = msg["link-manual"];

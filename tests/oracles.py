@@ -86,3 +86,16 @@ def circle_conditioning(normal, az, el) -> float:
     """A unit circle's shortest semi-axis on screen, in world units: 0 when seen edge-on."""
     n = np.asarray(normal, float) / np.linalg.norm(normal)
     return float(abs(n @ camera(az, el)[2]))
+
+
+_SUPER = str.maketrans("⁻⁰¹²³⁴⁵⁶⁷⁸⁹", "-0123456789")
+
+
+def page_number(text: str) -> float:
+    """A number as the page prints it, read by hand: 2062.67, 0.4924, 9.1 × 10⁻⁸ (its spaces
+    no-break), with or without its degree sign."""
+    text = text.rstrip("°")
+    if "×" in text:
+        mantissa, power = text.split("\u00a0×\u00a010")
+        return float(f"{mantissa}e{power.translate(_SUPER)}")
+    return float(text)

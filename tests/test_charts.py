@@ -31,7 +31,7 @@ def test_nice_ceilings_and_printed_numbers():
         [5000.0, 50.0, 1.0, 10.0, 20.0, 0.5, 2.0, 10.0]
     assert [charts.power_label(e) for e in (-9, 0, 16)] == ["10⁻⁹", "10⁰", "10¹⁶"]
     assert [charts.sci(v) for v in (0.0226, 1.77, 150.0, 1234.0, 4.47e-4, 9.13e-8, 0.0)] == \
-        ["0.023", "1.8", "150", "1.2 × 10³", "4.5 × 10⁻⁴", "9.1 × 10⁻⁸", "0"]
+        ["0.023", "1.8", "150", "1.2\u00a0×\u00a010³", "4.5\u00a0×\u00a010⁻⁴", "9.1\u00a0×\u00a010⁻⁸", "0"]  # no-break spaces
     assert charts.sci(math.pi, 3) == "3.14"
 
 

@@ -13,7 +13,7 @@ from widgets import api
 from widgets.commutativity import NAME, PARAMS, products, render
 from widgets.formatting import fmt_matrix
 from widgets.reproducible import fmt_difference
-from tests.oracles import PX, ends, rotation, segment_of
+from tests.oracles import PX, ends, page_number, rotation, segment_of
 
 CJK = re.compile(r"[\u4e00-\u9fff]")
 SPECIAL = (0.0, 180.0, -180.0, 90.0, -90.0)
@@ -54,7 +54,7 @@ def test_difference_shown_is_the_closed_form(theta, phi):
     assert out["matrices"]["diff"] == fmt_matrix(xz - zx)
     assert np.allclose(cells(out, "diff"), want, atol=5.1e-5)
     assert out["matrices"]["RxRz"] == fmt_matrix(xz) and out["matrices"]["RzRx"] == fmt_matrix(zx)
-    assert float(out["text"]["maxdiff"]) == pytest.approx(np.abs(want).max(), abs=5.1e-5, rel=0.05)
+    assert page_number(out["text"]["maxdiff"]) == pytest.approx(np.abs(want).max(), abs=5.1e-5, rel=0.05)
 
 
 def commute(theta: float, phi: float) -> bool:

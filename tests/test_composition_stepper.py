@@ -14,7 +14,7 @@ from hooks.markup import render as render_markup
 from widgets import api
 from widgets.composition_stepper import NAME, PARAMS, body_y, poses, render
 from widgets.formatting import fmt_angle, fmt_matrix
-from tests.oracles import PX, ends, segment_of
+from tests.oracles import PX, ends, page_number, segment_of
 from widgets.reproducible import fmt_difference
 
 deg = st.floats(-180, 180, allow_nan=False)
@@ -47,15 +47,15 @@ def test_intrinsic_xy_is_extrinsic_yx_with_the_angles_reversed(a1, a2):
     shown = lambda name: np.array([float(c) for c in out["matrices"][name]]).reshape(3, 3)
     assert np.allclose(shown("Eint-xy"), intrinsic_xy, atol=5.1e-5)
     assert np.allclose(shown("Eext-yx"), intrinsic_xy, atol=5.1e-5)
-    assert float(out["text"]["maxdiff"]) < 1e-12
+    assert page_number(out["text"]["maxdiff"]) < 1e-12
     same_order = np.abs(intrinsic_xy - euler("xy", [a1, a2])).max()
-    assert float(out["text"]["maxdiff-same"]) == pytest.approx(same_order, abs=5.1e-5, rel=0.05)
+    assert page_number(out["text"]["maxdiff-same"]) == pytest.approx(same_order, abs=5.1e-5, rel=0.05)
 
 
 def test_the_same_order_differs_and_the_reversed_one_does_not_at_the_defaults():
     text = api.call(NAME, {})["text"]
     assert text["maxdiff-same"] == text["maxdiff-step"] == "0.4924"
-    assert text["maxdiff"] == "1.1e-16"  # a rounding residue, not an exact zero
+    assert text["maxdiff"] == "1.1\u00a0×\u00a010⁻¹⁶"  # a rounding residue, not an exact zero
 
 
 @settings(deadline=None)

@@ -12,7 +12,7 @@ from hooks.markup.conjugation import STRINGS
 from widgets import api
 from widgets.conjugation import NAME, PARAMS, matrices, render
 from widgets.formatting import fmt_matrix
-from tests.oracles import PX, ends, rotation, segment_of, xy
+from tests.oracles import PX, ends, page_number, rotation, segment_of, xy
 
 deg = st.floats(-180, 180, allow_nan=False)
 CAMERA = {"az": 35.0, "el": 20.0}
@@ -36,7 +36,7 @@ def test_rodrigues_about_y_prime_equals_the_conjugate(alpha, beta):
     assert np.allclose(m["rodrigues"], oracle, atol=1e-12)
     assert np.allclose(m["conjugate"], rx(alpha) @ ry(beta) @ np.linalg.inv(rx(alpha)), atol=1e-12)
     assert np.abs(m["rodrigues"] - m["conjugate"]).max() < 1e-12
-    assert float(render(alpha, beta, **CAMERA)["text"]["maxdiff"]) < 1e-12
+    assert page_number(render(alpha, beta, **CAMERA)["text"]["maxdiff"]) < 1e-12
 
 
 @settings(max_examples=200, deadline=None)
@@ -46,7 +46,7 @@ def test_the_appendix_identity(alpha, beta):
     intrinsic = Rotation.from_euler("XY", [alpha, beta], degrees=True).as_matrix()
     assert np.allclose(m["RypRx"], intrinsic, atol=1e-12)
     assert np.allclose(m["RxRy"], intrinsic, atol=1e-12)
-    assert float(render(alpha, beta, **CAMERA)["text"]["maxdiff-product"]) < 1e-12
+    assert page_number(render(alpha, beta, **CAMERA)["text"]["maxdiff-product"]) < 1e-12
 
 
 @settings(deadline=None)
@@ -80,7 +80,7 @@ def test_defaults_and_examples():
     out = api.call(NAME, {})
     assert (out["text"]["alpha"], out["text"]["beta"]) == ("30°", "45°")
     assert out["text"]["axis"] == "(0.0000, 0.8660, 0.5000)"
-    assert out["text"]["maxdiff"] == "1.1e-16" and out["text"]["maxdiff-product"] == "5.6e-17"
+    assert out["text"]["maxdiff"] == "1.1\u00a0×\u00a010⁻¹⁶" and out["text"]["maxdiff-product"] == "5.6\u00a0×\u00a010⁻¹⁷"
     assert render(0.0, 45.0, **CAMERA)["text"]["maxdiff"] == "0"  # y′ is y itself: both ways coincide
     assert api.call(NAME, {"gamma": 1})["error"]["code"] == "unknown-param"
 

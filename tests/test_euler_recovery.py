@@ -62,7 +62,7 @@ def test_the_default_is_the_lock_of_x_y_z_where_only_the_sum_is_determined():
     shown = [degrees_shown(out["text"][f"s1-a{n}"]) for n in (1, 2, 3)]
     assert np.allclose(shown, want, atol=0.005) and shown[2] == 0.0
     assert out["text"]["combination-name"] == "θ₁ + θ₃" and out["text"]["combination"] == "90.00°"
-    assert out["text"]["rate"] == "∞" and out["text"]["distance"] == "0.0000°"
+    assert out["text"]["rate"] == "∞" and out["text"]["distance"] == "0.00°"
     assert "gl-hidden" not in out["attrs"]["at-lock"]["class"] and "gl-hidden" in out["attrs"]["off-lock"]["class"]
     # Each family row, built from its own per-axis quaternions, is the same quaternion.
     assert len({out["text"][f"q{r}"] for r in (1, 2, 3, 4)}) == 1

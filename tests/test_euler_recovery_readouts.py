@@ -117,8 +117,8 @@ def test_a_zero_quaternion_is_refused_naming_qw_and_zero():
 
 
 @pytest.mark.parametrize("order, middle, distance", [
-    ("xyz", 0.5, "89.5000°"), ("xyz", -0.5, "89.5000°"),   # Tait–Bryan: the nearer of ±90°
-    ("zxz", 90.5, "89.5000°"), ("zxz", 89.5, "89.5000°"),  # proper Euler: the nearer of 0° and 180°
+    ("xyz", 0.5, "89.50°"), ("xyz", -0.5, "89.50°"),   # Tait–Bryan: the nearer of ±90°
+    ("zxz", 90.5, "89.50°"), ("zxz", 89.5, "89.50°"),  # proper Euler: the nearer of 0° and 180°
 ])
 def test_the_distance_to_the_lock_is_to_the_nearer_singular_middle_angle(order, middle, distance):
     rotation = Rotation.from_euler(order.upper(), [20.0, middle, 30.0], degrees=True)

@@ -11,6 +11,7 @@ import pytest
 from hypothesis import assume, given, settings, strategies as st
 from scipy.spatial.transform import Rotation
 
+from tests.oracles import page_number
 from widgets import api, attitude, charts, pole_digits
 from widgets.lock_flight import PRESETS, TIMES
 
@@ -21,7 +22,6 @@ starts = st.tuples(angle, middle, angle)
 omegas = st.tuples(rate, rate, rate)
 times = st.floats(0.0, 10.0)
 DOCS = Path(__file__).parents[1] / "docs"
-SUPER = str.maketrans("⁻⁰¹²³⁴⁵⁶⁷⁸⁹", "-0123456789")
 
 
 def scipy_angles(start, omega, t) -> np.ndarray:
@@ -34,13 +34,7 @@ def scipy_angles(start, omega, t) -> np.ndarray:
             "XYZ", degrees=True)
 
 
-def number(text: str) -> float:
-    """A number as the page prints it: 2062.67, 9.1 × 10⁻⁸, with or without its unit."""
-    text = text.rstrip("°")
-    if "×" in text:
-        mantissa, power = text.split(" × 10")
-        return float(mantissa) * 10.0 ** int(power.translate(SUPER))
-    return float(text)
+number = page_number  # a number as the page prints it
 
 
 def wrapped(a, b) -> np.ndarray:
@@ -251,7 +245,7 @@ def test_the_thresholds_sit_where_the_libraries_put_them():
     assert float(data["svg"]["digits-threshold-scipy"]["x1"]) == pytest.approx(x(1e-7), abs=0.06)
     # three.js: |E13| ≥ 0.9999999, i.e. cos d ≥ 0.9999999.
     assert float(data["svg"]["digits-threshold-threejs"]["x1"]) == pytest.approx(x(math.acos(0.9999999)), abs=0.06)
-    assert charts.sci(math.acos(0.9999999)) == "4.5 × 10⁻⁴"
+    assert charts.sci(math.acos(0.9999999)) == "4.5\u00a0×\u00a010⁻⁴"
 
 
 def test_the_thresholds_are_cited_from_the_sources_installed():
@@ -302,7 +296,7 @@ def test_the_readouts_in_words_by_hand():
     assert near["t"] == "5.00" and near["reach"] == "5000"
     # q0 = (cos 44.75°, sin 44.75°, 0, 0); half a turn about z later, (0, 0, sin 44.75°, cos 44.75°).
     assert near["q-start"] == "0.71, 0.70, 0.00, 0.00" and near["q-end"] == "0.00, 0.00, 0.70, 0.71"
-    assert near["distance"] == charts.sci(math.radians(0.5)) == "8.7 × 10⁻³"
+    assert near["distance"] == charts.sci(math.radians(0.5)) == "8.7\u00a0×\u00a010⁻³"
     assert [near[f"angles-ytick-{i}"] for i in range(5)] == ["-180", "-90", "0", "90", "180"]
     assert [near[f"quaternion-ytick-{i}"] for i in range(5)] == ["-1", "-0.5", "0", "0.5", "1"]
     assert [near[f"angles-xtick-{i}"] for i in range(6)] == ["0", "2", "4", "6", "8", "10"]

@@ -8,10 +8,12 @@ from tests.conftest import ROOT
 
 def test_every_widget_template_has_its_markup_module_found_by_name():
     found = markup._load()
-    templates = {p.stem for p in (ROOT / "hooks" / "markup" / "templates").glob("*.html")}
+    templates = {p.stem for p in (ROOT / "hooks" / "markup" / "templates").glob("*.html") if not p.stem.startswith("picture-")}
     assert set(found) == templates == {"commutativity", "composition-stepper", "conjugation", "conventions", "euler-recovery",
                                        "extrinsic-lock", "figure-stepper", "fourth-gimbal", "frame-explorer",
                                        "gimbal-lock-lab", "interpolation", "lock-flight"}
+    # A widget's still picture (md:picture) is a template beside its own.
+    assert {p.stem for p in (ROOT / "hooks" / "markup" / "templates").glob("picture-*.html")} == {"picture-gimbal-lock-lab"}
     for name, module in found.items():
         assert module.NAME == name and module.__name__ == "hooks.markup." + name.replace("-", "_")
 

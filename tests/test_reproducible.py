@@ -7,6 +7,7 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
+from tests.oracles import page_number
 from widgets.reproducible import (fmt_difference, largest_difference, matmul, rodrigues, rot_deg,
                                   sin_cos_deg)
 from widgets.rotations import rot
@@ -123,8 +124,8 @@ def test_rodrigues_fixes_its_axis_and_is_orthonormal(axis, d):
 
 
 @pytest.mark.parametrize("x, shown", [
-    (0.0, "0"), (2.220446049250313e-16, "2.2e-16"), (5.551115123125783e-17, "5.6e-17"),
-    (1.2345e-10, "1.2e-10"), (1e-5, "1.0e-5"), (4.9e-5, "4.9e-5"), (0.00005, "0.0001"),
+    (0.0, "0"), (2.220446049250313e-16, "2.2\u00a0×\u00a010⁻¹⁶"), (5.551115123125783e-17, "5.6\u00a0×\u00a010⁻¹⁷"),
+    (1.2345e-10, "1.2\u00a0×\u00a010⁻¹⁰"), (1e-5, "1.0\u00a0×\u00a010⁻⁵"), (4.9e-5, "4.9\u00a0×\u00a010⁻⁵"), (0.00005, "0.0001"),
     (0.49240387650610395, "0.4924"), (1.0, "1.0000"), (2.0, "2.0000"),
 ])
 def test_fmt_difference(x, shown):
@@ -135,8 +136,8 @@ def test_fmt_difference(x, shown):
 @given(x=st.floats(0, 4, allow_nan=False, allow_infinity=False))
 def test_fmt_difference_reads_back_close_to_the_value(x):
     shown = fmt_difference(x)
-    back = float(shown)
-    assert "nan" not in shown and "-" not in shown.replace("e-", "")
+    back = page_number(shown)
+    assert "nan" not in shown and "-" not in shown
     if x >= 0.00005:
         assert abs(back - x) <= 0.00005 + 1e-12
     else:

@@ -64,15 +64,15 @@ def power_label(exponent: int) -> str:
 
 
 def sci(v: float, digits: int = 2) -> str:
-    """A number to `digits` significant digits as printed: 6.9 × 10⁻⁶, but plainly from 0.01 to
-    999 (0.023, 1.8, 150)."""
+    """A number to `digits` significant digits as printed: 6.9 × 10⁻⁶ (held together by no-break
+    spaces, so that a line never parts 6.9 × from 10⁻⁶), but plainly from 0.01 to 999 (0.023, 1.8, 150)."""
     if v == 0.0:
         return "0"
     mantissa, exponent = f"{v:.{digits - 1}e}".split("e")
     power = int(exponent)
     if -2 <= power <= 2:
         return f"{float(mantissa + 'e' + exponent):.{max(0, digits - 1 - power)}f}"
-    return f"{mantissa} × {power_label(power)}"
+    return f"{mantissa}\u00a0×\u00a0{power_label(power)}"
 
 
 def ticks(prefix: str, axis: str, scale: Scale, values, labels) -> tuple:

@@ -128,7 +128,7 @@ def render(qw, qx, qy, qz, order, frame, x0, y0, x1, y1, tx, ty, tz) -> dict:
     text["combination-name"] = combination_text(sol.sign)
     text["combination"] = angle_text(sol.combination)
     text["singular"] = angle_text(sol.middle_singular)
-    text["distance"] = fmt(sol.distance, 4) + "°"
+    text["distance"] = fmt(sol.distance, 2) + "°"
 
     jac = jacobian(order, frame, sol.angles)
     sign = "" if jacobian_sign(order, frame) > 0 else "−"

@@ -10,6 +10,7 @@ import math
 
 import numpy as np
 
+from .charts import sci
 from .formatting import fmt
 from .rotations import axis_matrix
 
@@ -70,10 +71,10 @@ def largest_difference(a: np.ndarray, b: np.ndarray) -> float:
 
 
 def fmt_difference(x: float) -> str:
-    """A size ≥ 0 as shown: '0' when exact, 4 decimals when they show it, else '2.2e-16'."""
+    """A size ≥ 0 as shown: '0' when exact, 4 decimals when they show it, else as the page writes
+    a small number: 2.2 × 10⁻¹⁶."""
     if x == 0.0:
         return "0"
     if x >= 0.00005:
         return fmt(x)
-    mantissa, exponent = f"{x:.1e}".split("e")
-    return f"{mantissa}e{int(exponent)}"
+    return sci(x)

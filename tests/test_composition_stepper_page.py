@@ -2,6 +2,7 @@
 driven through the real controls, each equal to CPython, in both languages."""
 import pytest
 
+from tests.oracles import page_number
 from tests.pages import ARTICLE, assert_shows, geometry, messages, prerendered, read, wait_and_check
 
 pytestmark = pytest.mark.page
@@ -89,4 +90,4 @@ def test_prerendered_equals_live_and_every_step_and_setting_matches_cpython(brow
     number("a2").fill("179.5")
     params["a2"] = 179.5
     state = wait_and_check(page, widget, NAME, params, lang, "fractional a2")
-    assert float(state["text"]["maxdiff"][0]) < 1e-12 < float(state["text"]["maxdiff-same"][0])
+    assert page_number(state["text"]["maxdiff"][0]) < 1e-12 < page_number(state["text"]["maxdiff-same"][0])

@@ -2,6 +2,7 @@
 controls, each equal to CPython, in both languages."""
 import pytest
 
+from tests.oracles import page_number
 from tests.pages import ARTICLE, assert_shows, geometry, prerendered, read, wait_and_check
 
 pytestmark = pytest.mark.page
@@ -46,4 +47,4 @@ def test_prerendered_equals_live_and_every_setting_matches_cpython(browser, site
     number("alpha").fill("123.25")
     params["alpha"] = 123.25
     state = wait_and_check(page, widget, NAME, params, lang, "fractional alpha")
-    assert float(state["text"]["maxdiff"][0]) < 1e-12 and float(state["text"]["maxdiff-product"][0]) < 1e-12
+    assert page_number(state["text"]["maxdiff"][0]) < 1e-12 and page_number(state["text"]["maxdiff-product"][0]) < 1e-12

@@ -93,7 +93,7 @@ def test_the_world_axes_are_where_the_camera_puts_them():
         assert ends(svg[f"world-{axis}"]) == pytest.approx(segment_of(-1.25 * unit, 1.25 * unit, 35.0, 20.0), abs=PX)
 
 
-GAP = 20.0  # the least distance between a world axis's label and a body axis's, in SVG units
+GAP = 26.0  # the least distance between a world axis's label and a body axis's, in SVG units
 
 
 @settings(deadline=None)

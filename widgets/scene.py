@@ -16,7 +16,7 @@ _FACES = (
 
 
 # Least distance, in SVG units, between the centres of a world axis's label and a body axis's.
-LABEL_GAP = 20.0
+LABEL_GAP = 26.0
 
 
 def world_label(view: View, unit: np.ndarray, body_labels: np.ndarray) -> dict:

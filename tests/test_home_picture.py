@@ -48,3 +48,7 @@ def test_the_home_page_shows_the_rings_at_the_lock_as_a_still_picture_linked_to_
     article = (site / PAGES["index"][lang].lstrip("/") / path / "index.html").read_text(encoding="utf-8")
     assert (PAGES["index"][lang] + path) == PAGES["article"][lang]
     assert f'id="{anchor}"' in article and 'data-widget="gimbal-lock-lab"' in article
+    # Its words are not the home page's in the search index, which leads a search to the article.
+    index = (site / PAGES["index"][lang].lstrip("/") / "search" / "search_index.json").read_text(encoding="utf-8")
+    said = re.sub(r"<[^>]+>", "", re.search(r"<figcaption>(.*?)</a>", picture, re.S).group(1)).strip()
+    assert said and said not in index and "data-search-exclude" not in home

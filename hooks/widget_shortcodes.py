@@ -53,19 +53,23 @@ def widget_id(name: str, given: dict, counts: dict, taken: set, where: str) -> s
     return uid
 
 
+def validated(name: str, given: dict, where: str, kind: str) -> dict:
+    """A shortcode's parameters, validated as the widget's; a bad one fails the build, naming the page."""
+    try:
+        return validate(api.WIDGETS[name].PARAMS, given)
+    except ParamError as err:
+        raise PluginError(f"{where}: {kind} {name!r}: {err.code} {err.param}={err.value!r}") from err
+
+
 def render(match, lang: str, counts: dict, taken: set, where: str) -> str:
     name, raw = match.group(1), match.group(2)
     if name not in api.WIDGETS:
         raise PluginError(f"{where}: unknown widget {name!r} in {match.group(0)!r}")
     given = dict(pair.split("=", 1) for pair in raw.split())
     uid = widget_id(name, given, counts, taken, where)
-    spec = api.WIDGETS[name].PARAMS
-    try:
-        params = validate(spec, given)
-    except ParamError as err:
-        raise PluginError(f"{where}: widget {name!r}: {err.code} {err.param}={err.value!r}") from err
+    params = validated(name, given, where, "widget")
     data = api.WIDGETS[name].render(**params)
-    return markup.render(name, params, data, spec, lang, uid)
+    return markup.render(name, params, data, api.WIDGETS[name].PARAMS, lang, uid)
 
 
 def picture(match, lang: str, taken: set, where: str) -> str:
@@ -76,12 +80,9 @@ def picture(match, lang: str, taken: set, where: str) -> str:
     if uid in taken:
         raise PluginError(f"{where}: a second picture of {name!r}: a page has one of each")
     taken.add(uid)
-    spec = api.WIDGETS[name].PARAMS
-    try:
-        params = validate(spec, dict(pair.split("=", 1) for pair in raw.split()))
-    except ParamError as err:
-        raise PluginError(f"{where}: picture {name!r}: {err.code} {err.param}={err.value!r}") from err
-    return markup.render(name, params, api.WIDGETS[name].render(**params), spec, lang, uid, "picture-{}.html")
+    params = validated(name, dict(pair.split("=", 1) for pair in raw.split()), where, "picture")
+    data = api.WIDGETS[name].render(**params)
+    return markup.render(name, params, data, api.WIDGETS[name].PARAMS, lang, uid, "picture-{}.html")
 
 
 def on_page_content(html, page, config, files):

@@ -115,11 +115,17 @@ def test_locked_rings_differ_from_the_x_ring_in_hue_and_width(site, page, lang, 
     assert locked_width >= 1.5 * x_width
 
 
-@pytest.mark.parametrize("lang", ARTICLE)
-def test_the_snippets_copy_button_can_be_seen_at_rest_hovered_and_focused(site, page, lang, scheme):
+def open_first_snippet(site, page, lang, scheme):
+    """The article's first Python disclosure, opened as a reader opens it."""
     open_article(site, page, lang, scheme)
     snippet = page.locator(".gl-widget details.gl-python").first
     snippet.locator("summary").click()
+    return snippet
+
+
+@pytest.mark.parametrize("lang", ARTICLE)
+def test_the_snippets_copy_button_can_be_seen_at_rest_hovered_and_focused(site, page, lang, scheme):
+    snippet = open_first_snippet(site, page, lang, scheme)
     button = snippet.locator(".md-code__button")
     # Its icon is painted in its text colour (a mask over currentcolor).
     assert contrast(button) >= GRAPHIC, "at rest"
@@ -134,9 +140,7 @@ def test_the_snippets_copy_button_can_be_seen_at_rest_hovered_and_focused(site, 
 
 @pytest.mark.parametrize("lang", ARTICLE)
 def test_each_colour_of_a_coloured_program_is_readable_on_the_code_background(site, page, lang, scheme):
-    open_article(site, page, lang, scheme)
-    snippet = page.locator(".gl-widget details.gl-python").first
-    snippet.locator("summary").click()
+    snippet = open_first_snippet(site, page, lang, scheme)
     code = snippet.locator('code[data-code="python"]')
     classes = code.evaluate("c => [...new Set([...c.querySelectorAll('span')].map(s => s.className))]")
     assert {"c1", "kn", "k", "s2", "mf", "sd"} <= set(classes), classes  # a comment, words, strings, numbers
